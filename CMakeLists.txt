@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.22)
+project(lawgen VERSION 0.1.0 DESCRIPTION "Symbolic-to-code generator for nonlinear controller laws" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(LAWGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LAWGEN_BUILD_TESTS "Build the test suite" ON)
+
+# Project-wide warnings; generated code is compiled stricter still in tests/.
+add_library(lawgen_warnings INTERFACE)
+target_compile_options(lawgen_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(LAWGEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(mstch REQUIRED)
+
+# Where the checked-in generated code, the templates and the examples live; the generator and the
+# tests are told, so that no path is guessed at run time.
+set(LAWGEN_TEMPLATES_DIR ${PROJECT_SOURCE_DIR}/templates)
+set(LAWGEN_GENERATED_DIR ${PROJECT_SOURCE_DIR}/generated)
+set(LAWGEN_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples)
+
+add_subdirectory(generator)
+add_subdirectory(runtime)
+
+# `cmake --build build --target regenerate` rewrites generated/ from the specs in examples/.
+add_custom_target(regenerate
+  COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml --out ${LAWGEN_GENERATED_DIR}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Regenerating generated/ from examples/pvtol/pvtol.toml"
+  VERBATIM)
+
+if(LAWGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

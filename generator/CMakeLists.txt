@@ -1,0 +1,44 @@
+# The generator: a library (lawgen_core) holding the pipeline, spec -> model -> transforms ->
+# laws -> checks -> emit, and the `lawgen` command on top of it.
+add_library(lawgen_core STATIC
+  spec/toml_table.cpp
+  spec/overrides.cpp
+  spec/parameters.cpp
+  spec/plant_spec.cpp
+  spec/project.cpp
+  symbolic/functions.cpp
+  symbolic/parse.cpp
+  symbolic/lie.cpp
+  symbolic/traverse.cpp
+  symbolic/evaluate.cpp
+  model/plant.cpp
+  model/lagrange.cpp
+  model/integrator_chain.cpp
+  laws/strict_feedback.cpp
+  laws/linear_form.cpp
+  laws/backstepping.cpp
+  laws/recipe.cpp
+  check/identity.cpp
+  check/hurwitz.cpp
+  emit/expr_graph.cpp
+  emit/cse.cpp
+  emit/cxx_printer.cpp
+  emit/math_printer.cpp
+  emit/function_emitter.cpp
+  emit/templates.cpp
+  emit/output_set.cpp
+  emit/codegen.cpp
+)
+target_include_directories(lawgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lawgen_core
+  PUBLIC PkgConfig::GINAC tomlplusplus::tomlplusplus mstch::mstch
+  PRIVATE lawgen_warnings)
+# GiNaC's custom functions register themselves in static initializers: keep them linked.
+set_target_properties(lawgen_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(lawgen cli/main.cpp)
+target_link_libraries(lawgen PRIVATE lawgen_core CLI11::CLI11 lawgen_warnings)
+target_compile_definitions(lawgen PRIVATE
+  LAWGEN_VERSION="${PROJECT_VERSION}"
+  LAWGEN_DEFAULT_SPEC="${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml"
+  LAWGEN_DEFAULT_TEMPLATES="${LAWGEN_TEMPLATES_DIR}")

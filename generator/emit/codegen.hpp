@@ -1,0 +1,24 @@
+// From a derived project to the files of generated/: one header per plant (its state equations),
+// one per law (the law and its monitors), the law table and a registry for lawsim and tests.
+// Everything is rendered from templates/; nothing here is C++ text beyond expressions.
+#pragma once
+
+#include <string>
+
+#include "emit/output_set.hpp"
+#include "emit/templates.hpp"
+#include "spec/project.hpp"
+
+namespace lawgen::emit {
+
+struct CodegenOptions {
+  std::string version;  // lawgen's, for banners
+};
+
+OutputSet generate_code(const Project& project, const TemplateSet& templates, const CodegenOptions& options);
+
+// Relative paths of the generated headers.
+std::string plant_header(const Plant& p);  // "<plant>/plant.hpp"
+std::string law_header(const Law& l);      // "<plant>/laws/<law>.hpp"
+
+}  // namespace lawgen::emit

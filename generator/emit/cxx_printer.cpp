@@ -1,0 +1,230 @@
+#include "emit/cxx_printer.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace lawgen::emit {
+
+using GiNaC::numeric;
+
+namespace {
+
+enum Prec { kSum = 1, kProduct = 2, kUnary = 3, kAtom = 4 };
+
+struct Text {
+  std::string s;
+  int prec;
+};
+
+std::string to_string(const numeric& v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+bool power_of_two(const numeric& q) {
+  numeric x = q;
+  while (x > 1 && GiNaC::irem(x, 2).is_zero()) x = x / 2;
+  return x == 1;
+}
+
+class Printer {
+ public:
+  Printer(const ExprGraph& g, const Schedule& s) : g_(g), s_(s), used_(g.num_symbols(), false) {}
+
+  PrintedBody run(const std::vector<int>& roots) {
+    PrintedBody body;
+    for (int t : s_.temporaries) {
+      defining_ = t;
+      body.temporaries.push_back("const Scalar " + temp_name(t) + " = " + print(t).s + ";");
+    }
+    defining_ = -1;
+    for (int r : roots) body.outputs.push_back(print(r).s);
+    body.std_functions = functions_;
+    body.symbol_used = used_;
+    body.ops = ops_;
+    return body;
+  }
+
+ private:
+  std::string temp_name(int id) const { return "_tmp" + std::to_string(s_.temp_number.at(id)); }
+
+  Text paren(const Text& t, int need) const { return t.prec >= need ? t : Text{"(" + t.s + ")", kAtom}; }
+
+  Text print(int id) {
+    if (id != defining_ && s_.temp_number.count(id)) return {temp_name(id), kAtom};
+    const Node& n = g_.node(id);
+    switch (n.kind) {
+      case NodeKind::Number: return {cxx_literal(n.value), kAtom};
+      case NodeKind::Symbol:
+        used_[static_cast<size_t>(n.symbol)] = true;
+        return {g_.symbol_name(n.symbol), kAtom};
+      case NodeKind::Add: return print_add(n);
+      case NodeKind::Mul: {
+        Text t = print_product(n, GiNaC::abs(n.value));
+        if (n.value.is_negative()) {
+          ++ops_;
+          return {"-" + paren(t, kProduct).s, kUnary};
+        }
+        return t;
+      }
+      case NodeKind::Pow: return print_power(n.args[0], n.value);
+      case NodeKind::Call: return print_call(n);
+    }
+    throw std::logic_error("print: unknown node kind");
+  }
+
+  Text print_add(const Node& n) {
+    std::string s;
+    bool first = true;
+    auto append = [&](bool negative, const Text& t) {
+      if (first) {
+        if (negative) {
+          s = "-" + paren(t, kProduct).s;  // -a*b is (-a)*b: the same value, negation is exact
+          ++ops_;
+        } else {
+          s = t.s;
+        }
+        first = false;
+        return;
+      }
+      s += negative ? " - " : " + ";
+      s += paren(t, kProduct).s;
+      ++ops_;
+    };
+    for (int a : n.args) {
+      const Node& t = g_.node(a);
+      if (t.kind == NodeKind::Mul && t.value.is_negative() && !s_.temp_number.count(a))
+        append(true, print_product(t, -t.value));
+      else
+        append(false, print(a));
+    }
+    if (!n.value.is_zero()) append(n.value.is_negative(), {cxx_literal(GiNaC::abs(n.value)), kAtom});
+    return {s, kSum};
+  }
+
+  // coefficient * product of n.args, the coefficient positive.
+  Text print_product(const Node& n, const numeric& coeff) {
+    // A lone factor keeps its own precedence: -x prints as -x, not -(x).
+    if (coeff == 1 && n.args.size() == 1) {
+      const Node& f = g_.node(n.args[0]);
+      if (s_.temp_number.count(n.args[0]) || !(f.kind == NodeKind::Pow && f.value.is_negative()))
+        return print(n.args[0]);
+    }
+    std::vector<std::string> num, den;
+    for (int a : n.args) {
+      const Node& f = g_.node(a);
+      const bool in_temp = s_.temp_number.count(a) > 0;
+      if (!in_temp && f.kind == NodeKind::Pow && f.value.is_negative()) {
+        den.push_back(paren(print_power(f.args[0], -f.value), kProduct).s);
+      } else {
+        num.push_back(paren(print(a), kProduct).s);
+      }
+    }
+    if (coeff != 1 || num.empty()) num.insert(num.begin(), cxx_literal(coeff));
+    std::string s;
+    for (size_t i = 0; i < num.size(); ++i) s += (i ? "*" : "") + num[i];
+    ops_ += static_cast<long>(num.size()) - 1;
+    if (!den.empty()) {
+      std::string d;
+      for (size_t i = 0; i < den.size(); ++i) d += (i ? "*" : "") + den[i];
+      ops_ += static_cast<long>(den.size());  // the division and the products below it
+      // A lone denominator must be one token too: y/(x*x), never y/x*x.
+      const bool single_token = den.size() == 1 && d.find_first_of("*/+- ") == std::string::npos;
+      s += "/" + (single_token ? d : "(" + d + ")");
+    }
+    return {s, kProduct};
+  }
+
+  Text print_power(int base, const numeric& e) {
+    if (e.is_integer()) {
+      const numeric a = GiNaC::abs(e);
+      Text b = paren(print(base), kAtom);
+      Text pos;
+      if (a <= 4) {
+        std::string s = b.s;
+        for (int i = 1; i < a.to_int(); ++i) s += "*" + b.s;
+        ops_ += a.to_long() - 1;
+        pos = {s, a == 1 ? b.prec : kProduct};
+      } else {
+        functions_.insert("pow");
+        ++ops_;
+        pos = {"pow(" + b.s + ", " + cxx_literal(a) + ")", kAtom};
+      }
+      if (e.is_positive()) return pos;
+      ++ops_;
+      return {cxx_literal(1) + "/" + paren(pos, kAtom).s, kProduct};
+    }
+    const Text b = print(base);
+    if (GiNaC::abs(e) == numeric(1, 2)) {
+      functions_.insert("sqrt");
+      ++ops_;
+      Text r{"sqrt(" + b.s + ")", kAtom};
+      if (e.is_positive()) return r;
+      ++ops_;
+      return {cxx_literal(1) + "/" + r.s, kProduct};
+    }
+    functions_.insert("pow");
+    ++ops_;
+    return {"pow(" + b.s + ", " + cxx_literal(e) + ")", kAtom};
+  }
+
+  Text print_call(const Node& n) {
+    std::vector<std::string> args;
+    for (int a : n.args) args.push_back(print(a).s);
+    if (n.function == "sign") {
+      ops_ += 3;  // two comparisons and a subtraction
+      const std::string& a = args[0];
+      return {"(Scalar(" + a + " > Scalar(0)) - Scalar(" + a + " < Scalar(0)))", kAtom};
+    }
+    if (n.function == "sat") {
+      functions_.insert("fmin");
+      functions_.insert("fmax");
+      ops_ += 2;
+      return {"fmin(Scalar(1), fmax(Scalar(-1), " + args[0] + "))", kAtom};
+    }
+    const std::string name = n.function == "abs" ? "fabs" : n.function;
+    functions_.insert(name);
+    ++ops_;
+    std::string s = name + "(";
+    for (size_t i = 0; i < args.size(); ++i) s += (i ? ", " : "") + args[i];
+    return {s + ")", kAtom};
+  }
+
+  const ExprGraph& g_;
+  const Schedule& s_;
+  std::vector<bool> used_;
+  std::set<std::string> functions_;
+  long ops_ = 0;
+  int defining_ = -1;
+};
+
+}  // namespace
+
+std::string cxx_literal(const numeric& v) {
+  if (v.is_integer()) return "Scalar(" + to_string(v) + ")";
+  const numeric p = v.numer(), q = v.denom();
+  const numeric limit("9007199254740992");  // 2^53: beyond it a double literal is inexact
+  if (GiNaC::abs(p) < limit && q < limit) {
+    if (power_of_two(q) && q <= 1024) {
+      // Exact decimal: p/q with q = 2^k has at most k fractional digits.
+      std::ostringstream os;
+      os.precision(17);
+      os << GiNaC::ex_to<numeric>(v.evalf()).to_double();
+      std::string s = os.str();
+      if (s.find('.') == std::string::npos && s.find('e') == std::string::npos) s += ".0";
+      return "Scalar(" + s + ")";
+    }
+    return "Scalar(" + to_string(p) + ".0/" + to_string(q) + ".0)";
+  }
+  std::ostringstream os;
+  os.precision(17);
+  os << GiNaC::ex_to<numeric>(v.evalf()).to_double();
+  return "Scalar(" + os.str() + ")";
+}
+
+PrintedBody print_cxx(const ExprGraph& g, const Schedule& s, const std::vector<int>& roots) {
+  return Printer(g, s).run(roots);
+}
+
+}  // namespace lawgen::emit

@@ -1,0 +1,64 @@
+// A plant as lawgen sees it: a first-order state model  x' = f(x, u; p)  with named states,
+// inputs and parameters. Plants come from a spec's Lagrangian (model/lagrange.hpp), from explicit
+// state equations, or from a built-in design model such as an integrator chain.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spec/errors.hpp"
+
+namespace lawgen {
+
+// A named constant of a plant or a law: symbolic in every derivation, a runtime argument of every
+// generated function, with a default value.
+struct Parameter {
+  std::string name;
+  GiNaC::realsymbol symbol;
+  double value = 0;  // default
+  std::string description;
+  bool positive = false;  // must be > 0 (masses, gains)
+  bool nonzero = false;   // must be != 0 (eps: the thesis' transforms divide by it)
+  Location where;         // where it was declared, for error messages
+};
+
+// The exact rational a decimal default stands for ("0.1" -> 1/10): the shortest decimal that
+// round-trips to the double.
+GiNaC::numeric exact_value(double v);
+
+// The shortest decimal that reads back as `v` ("0.1", "2.5", "1e-06").
+std::string format_number(double v);
+
+// Checks `p.value` against its constraints; throws SpecError at `p.where`.
+void validate_parameter(const Parameter& p);
+
+struct LagrangeDerivation;  // model/lagrange.hpp
+
+struct Plant {
+  std::string name;   // identifier, e.g. "pvtol"
+  std::string title;  // one line
+  std::string source; // spec file label, e.g. "pvtol/pvtol.toml"
+  std::vector<GiNaC::realsymbol> state;
+  std::vector<GiNaC::realsymbol> input;
+  std::vector<Parameter> params;
+  std::vector<GiNaC::ex> rhs;  // d state[i]/dt
+  std::vector<std::string> state_latex, input_latex;
+
+  // Present when the model was derived from a Lagrangian; the report shows the steps.
+  std::shared_ptr<const LagrangeDerivation> lagrange;
+
+  const Parameter* find_param(const std::string& name) const;
+  GiNaC::lst param_symbols() const;
+  // {parameter symbol -> exact default value}
+  GiNaC::exmap param_values() const;
+  std::vector<GiNaC::ex> state_ex() const { return {state.begin(), state.end()}; }
+  std::vector<GiNaC::ex> input_ex() const { return {input.begin(), input.end()}; }
+
+  // The vector field with the inputs set to `u` (expressions in anything).
+  std::vector<GiNaC::ex> field_with(const std::vector<GiNaC::ex>& u) const;
+};
+
+}  // namespace lawgen

@@ -1,0 +1,65 @@
+#include "spec/parameters.hpp"
+
+namespace lawgen {
+
+GiNaC::realsymbol declare_symbol(Scope& scope, const std::string& name, const Location& where,
+                                 const std::string& latex) {
+  std::string why;
+  if (!is_valid_symbol_name(name, &why)) throw SpecError(where, "'" + name + "' is not a valid name: " + why);
+  if (scope.contains(name)) throw SpecError(where, "'" + name + "' is declared twice");
+  return scope.declare(name, latex);
+}
+
+Parameter make_parameter(const std::string& name, double value, const std::string& description, bool positive,
+                         const Location& where, Scope& scope, Overrides& overrides) {
+  Parameter p;
+  p.name = name;
+  p.value = value;
+  p.description = description;
+  p.positive = positive;
+  p.where = where;
+  if (auto v = overrides.take(name)) {
+    p.value = *v;
+    p.where = Location{"--set", name, 0, 0};
+  }
+  validate_parameter(p);
+  p.symbol = declare_symbol(scope, name, where);
+  return p;
+}
+
+Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope, Overrides& overrides,
+                         const std::map<std::string, std::string>& fallback_latex) {
+  Parameter p;
+  p.name = name;
+  p.where = table.where(name);
+  std::string latex;
+  if (table.has(name) && table.table_node_is_table(name)) {
+    TomlTable t = table.table(name);
+    p.value = t.number("value");
+    p.description = t.optional_string("description").value_or("");
+    p.positive = t.boolean("positive", false);
+    p.nonzero = t.boolean("nonzero", false);
+    latex = t.optional_string("latex").value_or("");
+    t.finish();
+  } else {
+    p.value = table.number(name);
+  }
+  if (latex.empty())
+    if (auto it = fallback_latex.find(name); it != fallback_latex.end()) latex = it->second;
+  if (auto v = overrides.take(name)) {
+    p.value = *v;
+    p.where = Location{"--set", name, 0, 0};
+  }
+  validate_parameter(p);
+  p.symbol = declare_symbol(scope, name, table.where(name), latex);
+  return p;
+}
+
+std::vector<Parameter> read_parameters(TomlTable& table, Scope& scope, Overrides& overrides,
+                                       const std::map<std::string, std::string>& latex) {
+  std::vector<Parameter> out;
+  for (const auto& k : table.keys_in_file_order()) out.push_back(read_parameter(table, k, scope, overrides, latex));
+  return out;
+}
+
+}  // namespace lawgen

@@ -1,0 +1,34 @@
+// Reading parameter declarations, shared by plant specs and recipes:
+//   name = 0.1
+//   name = { value = 0.1, description = "...", positive = true, nonzero = true, latex = "\\epsilon" }
+// A `--set name=value` override replaces the value; the result is validated.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "model/plant.hpp"
+#include "spec/overrides.hpp"
+#include "spec/toml_table.hpp"
+#include "symbolic/parse.hpp"
+
+namespace lawgen {
+
+// Declares the parameter in `scope`. `latex` gives spellings for parameters whose table has none.
+Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope, Overrides& overrides,
+                         const std::map<std::string, std::string>& latex = {});
+
+// Every key of `table`, in file order.
+std::vector<Parameter> read_parameters(TomlTable& table, Scope& scope, Overrides& overrides,
+                                       const std::map<std::string, std::string>& latex = {});
+
+// A parameter a recipe creates (a gain), with its default from the recipe at `where`; a
+// `--set name=value` override replaces it and is what errors then point at.
+Parameter make_parameter(const std::string& name, double value, const std::string& description, bool positive,
+                         const Location& where, Scope& scope, Overrides& overrides);
+
+// Declares a symbol for a name from a spec, with the naming rules and a SpecError at `where`.
+GiNaC::realsymbol declare_symbol(Scope& scope, const std::string& name, const Location& where,
+                                 const std::string& latex = "");
+
+}  // namespace lawgen

@@ -1,0 +1,56 @@
+// A project: the plant spec a user names on the command line, the recipes it lists, and
+// everything lawgen derives from them — plants (the spec's and the design models recipes
+// declare), laws, and the record of each derivation for the report.
+//
+// Spec file layout (TOML; see examples/pvtol/pvtol.toml):
+//   [plant]        name, title, coordinates, velocities, inputs, optional state_order
+//   [parameters]   name = value  or  name = { value, description, positive, nonzero, latex }
+//   [lagrangian]   kinetic, potential, [lagrangian.forces] one generalized force per coordinate
+//     or [dynamics]  states = [...], [dynamics.rhs] one equation per state (then no velocities)
+//   [latex]        optional spellings, name = "\\theta"
+//   [laws]         recipes = ["recipes/....toml", ...], relative to the spec file
+#pragma once
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "laws/law.hpp"
+#include "model/plant.hpp"
+#include "spec/overrides.hpp"
+#include "symbolic/parse.hpp"
+
+namespace lawgen {
+
+struct SourceFile {
+  std::string path;         // as opened
+  std::string label;        // stable name for banners: "<spec folder>/<relative path>"
+  std::string fingerprint;  // fnv1a64 of the content
+};
+
+struct Project {
+  std::string label;        // of the spec file
+  std::string fingerprint;  // of the spec and every recipe, in order
+  std::vector<SourceFile> sources;
+
+  std::deque<Scope> scopes;  // root scope first; stable addresses (children point to parents)
+  std::deque<Plant> plants;  // the spec's plant first
+  std::deque<Law> laws;
+  std::map<std::string, Scope*> plant_scopes;  // where each plant's symbols are declared
+
+  Scope& root() { return scopes.front(); }
+  Plant* find_plant(const std::string& name);
+  const Plant& main_plant() const { return plants.front(); }
+  std::vector<std::string> parameter_names() const;
+};
+
+// Loads and derives everything; throws SpecError for bad input, DerivationError when an identity
+// the generator relies on fails.
+std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides);
+
+// Label of `path` relative to the folder holding the spec: "<folder name>/<relative path>".
+std::string source_label(const std::string& spec_path, const std::string& path);
+
+}  // namespace lawgen

@@ -1,0 +1,68 @@
+// A checked view of one TOML table. Every accessor records the key as understood; finish()
+// rejects any key that no accessor asked for, so a misspelt key is an error, never ignored.
+// Errors are SpecErrors naming the file, the dotted key and the line.
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "spec/errors.hpp"
+
+namespace lawgen {
+
+// A string from a spec together with where it came from, for later error messages.
+struct SourcedText {
+  std::string text;
+  Location where;
+};
+
+class TomlTable {
+ public:
+  TomlTable(const toml::table& table, std::string file, std::string path);
+
+  // Parses a whole file; malformed TOML is a SpecError at the parser's line and column.
+  static toml::table parse_file(const std::string& file);
+
+  bool has(const std::string& key) const;
+  bool table_node_is_table(const std::string& key) const;  // the key holds a (sub)table
+  std::string string(const std::string& key);
+  std::optional<std::string> optional_string(const std::string& key);
+  SourcedText text(const std::string& key);  // a string with its location
+  double number(const std::string& key);     // finite integer or float
+  std::optional<double> optional_number(const std::string& key);
+  long integer(const std::string& key);
+  bool boolean(const std::string& key, bool fallback);
+  std::vector<std::string> strings(const std::string& key);
+  std::vector<double> numbers(const std::string& key);
+  TomlTable table(const std::string& key);
+  std::optional<TomlTable> optional_table(const std::string& key);
+  std::vector<TomlTable> tables(const std::string& key);  // an array of tables
+
+  // Keys in the order they appear in the file (toml++ keeps them sorted by name).
+  std::vector<std::string> keys_in_file_order() const;
+  // Marks `key` as understood without reading it through an accessor.
+  void accept(const std::string& key);
+
+  // Fails on the first key nobody asked for.
+  void finish() const;
+
+  Location where(const std::string& key) const;  // the key's own location
+  Location where() const;                        // the table's location
+  const std::string& file() const { return file_; }
+  std::string path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  const toml::node& require(const std::string& key);
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
+
+  const toml::table* table_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace lawgen

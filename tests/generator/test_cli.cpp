@@ -1,0 +1,137 @@
+// The lawgen command: reproducible output, and bad input that names file, key and problem, exits
+// non-zero and leaves the output folder untouched.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(LAWGEN_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::map<std::string, std::string> read_tree(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    std::ostringstream os;
+    os << in.rdbuf();
+    files[fs::relative(e.path(), root).generic_string()] = os.str();
+  }
+  return files;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("lawgen_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+const std::string kSpec = LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml";
+
+TEST(Regeneration, IsByteIdenticalToCheckedInGeneratedFolder) {
+  // Two separate processes (GiNaC's term order differs between processes), both compared with
+  // the checked-in generated/ folder. On failure the diff is printed.
+  const fs::path a = fresh_dir("regen_a"), b = fresh_dir("regen_b");
+  ASSERT_EQ(run("generate " + kSpec + " --out " + a.string()).code, 0);
+  ASSERT_EQ(run("generate " + kSpec + " --out " + b.string()).code, 0);
+  const auto checked_in = read_tree(LAWGEN_GENERATED_DIR), first = read_tree(a), second = read_tree(b);
+  if (first != second) {
+    std::system(("diff -ru " + a.string() + " " + b.string()).c_str());
+    ADD_FAILURE() << "two runs of lawgen on the same spec differ (diff above)";
+  }
+  if (first != checked_in) {
+    const std::string diff = "diff -ru " + std::string(LAWGEN_GENERATED_DIR) + " " + a.string();
+    std::system(diff.c_str());
+    ADD_FAILURE() << "generated/ differs from what the spec gives (diff above); regenerate with "
+                     "`cmake --build build --target regenerate`";
+  }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Regeneration, RewritesOnlyChangedFiles) {
+  const fs::path a = fresh_dir("regen_incremental");
+  ASSERT_EQ(run("generate " + kSpec + " --out " + a.string()).code, 0);
+  const Result again = run("generate " + kSpec + " --out " + a.string());
+  EXPECT_NE(again.output.find(", 0 changed"), std::string::npos) << again.output;
+  fs::remove_all(a);
+}
+
+struct BadInput {
+  std::string name;      // test name
+  std::string args;      // after "generate"
+  std::string file;      // expected in the message
+  std::string key;       // expected in the message
+  std::string problem;   // expected in the message
+};
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, NamesFileKeyAndProblemAndWritesNothing) {
+  const BadInput& c = GetParam();
+  const fs::path out = fresh_dir("bad_input");
+  { std::ofstream(out / "sentinel.hpp") << "untouched"; }
+  const auto before = read_tree(out);
+  const Result r = run("generate " + c.args + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(c.file), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(c.key), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(c.problem), std::string::npos) << r.output;
+  EXPECT_EQ(read_tree(out), before) << "the output folder was touched";
+  fs::remove_all(out);
+}
+
+const std::string kSpecs = LAWGEN_TEST_SPECS_DIR;
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadInputTest,
+    ::testing::Values(
+        BadInput{"malformed_toml", kSpecs + "/malformed.toml", "malformed.toml:", "", "malformed TOML"},
+        BadInput{"unknown_key", kSpecs + "/unknown_key.toml", "unknown_key.toml:", "lagrangian.kinetik", "unknown key"},
+        BadInput{"bad_expression", kSpecs + "/bad_expression.toml", "bad_expression.toml:", "lagrangian.forces.q", "cannot parse"},
+        BadInput{"undeclared_symbol", kSpecs + "/undeclared_symbol.toml", "undeclared_symbol.toml:", "lagrangian.forces.q",
+                 "undeclared symbol 'c'"},
+        BadInput{"singular_mass", kSpecs + "/singular_mass.toml", "singular_mass.toml:", "lagrangian.kinetic", "singular"},
+        BadInput{"missing_recipe", kSpecs + "/missing_recipe.toml", "missing_recipe.toml:", "laws.recipes", "does not exist"},
+        BadInput{"nan_parameter", kSpecs + "/nan_parameter.toml", "nan_parameter.toml:", "parameters.k", "finite"},
+        BadInput{"missing_spec", kSpecs + "/no_such_file.toml", "no_such_file.toml", "", "cannot open"},
+        BadInput{"set_eps_zero", kSpec + " --set eps=0", "--set", "eps", "must be nonzero"},
+        BadInput{"set_negative_mass", kSpec + " --set m=-1", "--set", "m", "must be positive"},
+        BadInput{"set_zero_gain", kSpec + " --set c3=0", "--set", "c3", "must be positive"},
+        BadInput{"set_unknown_parameter", kSpec + " --set epsilon=0.2", "--set", "epsilon", "no parameter of that name"},
+        BadInput{"set_nan", kSpec + " --set eps=nan", "--set", "eps", "finite"},
+        BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"}),
+    [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
+
+TEST(Cli, SetChangesDefaultsInGeneratedCode) {
+  const fs::path out = fresh_dir("set");
+  ASSERT_EQ(run("generate " + kSpec + " --set eps=0.3 --set c2=2.5 --out " + out.string()).code, 0);
+  const auto files = read_tree(out);
+  EXPECT_NE(files.at("pvtol/plant.hpp").find("kParamDefaults[] = { 1.0, 1.0, 1.0, 0.3 }"), std::string::npos);
+  EXPECT_NE(files.at("chain6/laws/bs.hpp").find("{ 1.0, 2.5, 1.0, 1.0, 1.0, 1.0 }"), std::string::npos);
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,149 @@
+// Every generated function against GiNaC's evaluation of the same symbolic expression, at 1000
+// random points each, in double and in float.
+//
+// Reference: the expressions lawgen derives from the same spec (the regeneration test makes sure
+// generated/ is what this spec gives), evaluated at 40 significant digits. Error measure per
+// output: |generated - reference| / max(|reference|, 1), i.e. relative where the value is at least
+// 1 and absolute below (values near 0 come from cancellation, where relative error is undefined).
+// Bounds: 1e-13 in double (about 450 ulps); 1e-4 in float (about 1700 ulps: float code rounds every
+// temporary to 24 bits, and the backstepping law sums ~20 terms of size ~10).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "registry.hpp"
+#include "spec/project.hpp"
+#include "symbolic/evaluate.hpp"
+
+namespace lawgen {
+namespace {
+
+struct PlantF32 {
+  void (*rhs)(const float*, const float*, const float*, float*);
+};
+struct LawF32 {
+  void (*eval)(const float*, const float*, const float*, float*, float*);
+  void (*monitors)(const float*, const float*, const float*, float*);
+};
+#define LAWGEN_PLANT_F32(ns) PlantF32{&lawgen_generated::ns::rhs<float>},
+#define LAWGEN_LAW_F32(ns) LawF32{&lawgen_generated::ns::eval<float>, &lawgen_generated::ns::monitors<float>},
+const PlantF32 kPlantsF32[] = {LAWGEN_GENERATED_PLANTS(LAWGEN_PLANT_F32)};
+const LawF32 kLawsF32[] = {LAWGEN_GENERATED_LAWS(LAWGEN_LAW_F32)};
+
+constexpr int kPoints = 1000;
+constexpr double kDoubleBound = 1e-13;
+constexpr double kFloatBound = 1e-4;
+
+class Sampler {
+ public:
+  explicit Sampler(unsigned seed) : rng_(seed) {}
+  double state() { return std::uniform_real_distribution<double>(-1.5, 1.5)(rng_); }
+  double param(const Parameter& p) {
+    if (p.positive) return std::uniform_real_distribution<double>(0.5, 2.0)(rng_);
+    double v = std::uniform_real_distribution<double>(0.05, 1.5)(rng_);
+    if (!p.nonzero && std::uniform_int_distribution<int>(0, 1)(rng_)) v = -v;
+    return v;
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+// The exact binary value of a double as a rational (GiNaC::numeric(double) would make a
+// double-precision float, and CLN's float contagion would then cap the reference at 53 bits).
+GiNaC::numeric exact(double v) {
+  int e = 0;
+  const double m = std::frexp(v, &e);
+  const auto mantissa = static_cast<long long>(std::ldexp(m, 53));
+  return GiNaC::numeric(mantissa) * GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(2), e - 53));
+}
+
+double error_of(double value, const GiNaC::numeric& ref) {
+  const double r = ref.to_double();
+  return std::fabs(value - r) / std::max(std::fabs(r), 1.0);
+}
+
+struct Worst {
+  double f64 = 0, f32 = 0;
+  void add(double v64, double v32, const GiNaC::numeric& ref) {
+    f64 = std::max(f64, error_of(v64, ref));
+    f32 = std::max(f32, error_of(v32, ref));
+  }
+};
+
+std::unique_ptr<Project> project() { return load_project(LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml", Overrides{}); }
+
+TEST(GeneratedNumeric, RegistryMatchesProject) {
+  auto p = project();
+  ASSERT_EQ(static_cast<size_t>(lawgen_generated::kNumPlants), p->plants.size());
+  ASSERT_EQ(static_cast<size_t>(lawgen_generated::kNumLaws), p->laws.size());
+}
+
+TEST(GeneratedNumeric, PlantsMatchGinac) {
+  auto proj = project();
+  Sampler s(1);
+  for (int k = 0; k < lawgen_generated::kNumPlants; ++k) {
+    const auto& info = *lawgen_generated::kPlants[k];
+    const Plant* plant = proj->find_plant(info.name);
+    ASSERT_NE(plant, nullptr) << info.name;
+    Worst worst;
+    for (int n = 0; n < kPoints; ++n) {
+      std::vector<double> x, u, prm;
+      GiNaC::exmap at;
+      for (const auto& sym : plant->state) at[sym] = exact(x.emplace_back(s.state()));
+      for (const auto& sym : plant->input) at[sym] = exact(u.emplace_back(s.state()));
+      for (const auto& p : plant->params) at[p.symbol] = exact(prm.emplace_back(s.param(p)));
+      std::vector<double> out(x.size());
+      info.rhs(x.data(), u.data(), prm.data(), out.data());
+      std::vector<float> xf(x.begin(), x.end()), uf(u.begin(), u.end()), pf(prm.begin(), prm.end()), of(x.size());
+      kPlantsF32[k].rhs(xf.data(), uf.data(), pf.data(), of.data());
+      for (size_t i = 0; i < plant->rhs.size(); ++i) worst.add(out[i], of[i], evaluate_float(plant->rhs[i], at));
+    }
+    EXPECT_LE(worst.f64, kDoubleBound) << info.name;
+    EXPECT_LE(worst.f32, kFloatBound) << info.name;
+    std::printf("[ numeric  ] plant %-24s worst error double %.2e, float %.2e over %d points\n", info.name,
+                worst.f64, worst.f32, kPoints);
+  }
+}
+
+TEST(GeneratedNumeric, LawsMatchGinac) {
+  auto proj = project();
+  Sampler s(2);
+  for (int k = 0; k < lawgen_generated::kNumLaws; ++k) {
+    const auto& info = *lawgen_generated::kLaws[k];
+    const Law* law = nullptr;
+    for (const auto& l : proj->laws)
+      if (l.qualified_name() == info.name) law = &l;
+    ASSERT_NE(law, nullptr) << info.name;
+    const Plant& plant = *law->plant;
+    Worst worst;
+    for (int n = 0; n < kPoints; ++n) {
+      std::vector<double> x, xc, prm;
+      GiNaC::exmap at;
+      for (const auto& sym : plant.state) at[sym] = exact(x.emplace_back(s.state()));
+      for (const auto& sym : law->ctrl_state) at[sym] = exact(xc.emplace_back(s.state()));
+      for (const auto& p : plant.params) at[p.symbol] = exact(prm.emplace_back(s.param(p)));
+      for (const auto& p : law->params) at[p.symbol] = exact(prm.emplace_back(s.param(p)));
+      std::vector<double> u(plant.input.size()), xcd(xc.size() + 1), mon(law->monitors.size() + 1);
+      info.eval(x.data(), xc.data(), prm.data(), u.data(), xcd.data());
+      info.monitors(x.data(), xc.data(), prm.data(), mon.data());
+      std::vector<float> xf(x.begin(), x.end()), xcf(xc.begin(), xc.end()), pf(prm.begin(), prm.end());
+      std::vector<float> uf(u.size()), xcdf(xcd.size()), monf(mon.size());
+      kLawsF32[k].eval(xf.data(), xcf.data(), pf.data(), uf.data(), xcdf.data());
+      kLawsF32[k].monitors(xf.data(), xcf.data(), pf.data(), monf.data());
+      for (size_t i = 0; i < law->output.size(); ++i) worst.add(u[i], uf[i], evaluate_float(law->output[i], at));
+      for (size_t i = 0; i < law->ctrl_rhs.size(); ++i) worst.add(xcd[i], xcdf[i], evaluate_float(law->ctrl_rhs[i], at));
+      for (size_t i = 0; i < law->monitors.size(); ++i)
+        worst.add(mon[i], monf[i], evaluate_float(law->monitors[i].value, at));
+    }
+    EXPECT_LE(worst.f64, kDoubleBound) << info.name;
+    EXPECT_LE(worst.f32, kFloatBound) << info.name;
+    std::printf("[ numeric  ] law   %-24s worst error double %.2e, float %.2e over %d points\n", info.name,
+                worst.f64, worst.f32, kPoints);
+  }
+}
+
+}  // namespace
+}  // namespace lawgen
