@@ -1,0 +1,94 @@
+// CSV output of a trajectory: a header row of column names, then one row of numbers per output
+// sample (RFC 4180, "," separators, "\n" line ends).
+//
+// A trajectory's columns are, in this order: t, the plant's states, its inputs, the law's
+// controller states, the law's monitors (trajectory_columns()). Numbers use the shortest text that
+// reads back to the same double; NaN and infinities are written as nan, inf and -inf, which
+// common CSV readers (numpy, pandas, MATLAB) understand.
+#pragma once
+
+#include <cassert>
+#include <cerrno>
+#include <cstdio>
+#include <initializer_list>
+#include <iterator>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <fmt/format.h>
+
+namespace lawsim {
+
+// {"t", states..., inputs..., ctrl_states..., monitors...}.
+inline std::vector<std::string> trajectory_columns(const std::vector<std::string>& states,
+                                                   const std::vector<std::string>& inputs,
+                                                   const std::vector<std::string>& ctrl_states,
+                                                   const std::vector<std::string>& monitors) {
+  std::vector<std::string> columns{"t"};
+  for (const auto* names : {&states, &inputs, &ctrl_states, &monitors}) {
+    columns.insert(columns.end(), names->begin(), names->end());
+  }
+  return columns;
+}
+
+class CsvWriter {
+ public:
+  // Writes the header row to `out`, which must stay open while the writer is used. A name
+  // containing a comma, a quote or a line break is quoted, with quotes doubled.
+  // Throws std::system_error if the write fails.
+  CsvWriter(std::FILE* out, std::vector<std::string> columns) : out_(out), columns_(std::move(columns)) {
+    for (std::size_t i = 0; i < columns_.size(); ++i) {
+      if (i > 0) line_.push_back(',');
+      append_field(columns_[i]);
+    }
+    end_line();
+  }
+
+  // Writes the row t, blocks[0]..., blocks[1]..., ...; the blocks' sizes must add up to
+  // columns().size() - 1. Throws std::system_error if the write fails.
+  void row(double t, std::initializer_list<Eigen::Ref<const Eigen::VectorXd>> blocks) {
+    fmt::format_to(std::back_inserter(line_), "{}", t);
+    std::size_t count = 1;
+    for (const auto& block : blocks) {
+      for (Eigen::Index i = 0; i < block.size(); ++i) fmt::format_to(std::back_inserter(line_), ",{}", block[i]);
+      count += static_cast<std::size_t>(block.size());
+    }
+    assert(count == columns_.size());
+    (void)count;
+    end_line();
+  }
+
+  const std::vector<std::string>& columns() const { return columns_; }
+
+ private:
+  void append_field(std::string_view name) {
+    if (name.find_first_of(",\"\r\n") == std::string_view::npos) {
+      line_.append(name.begin(), name.end());
+      return;
+    }
+    line_.push_back('"');
+    for (const char ch : name) {
+      if (ch == '"') line_.push_back('"');
+      line_.push_back(ch);
+    }
+    line_.push_back('"');
+  }
+
+  void end_line() {
+    line_.push_back('\n');
+    if (std::fwrite(line_.data(), 1, line_.size(), out_) != line_.size()) {
+      throw std::system_error(errno, std::generic_category(), "writing CSV");
+    }
+    line_.clear();
+  }
+
+  std::FILE* out_;
+  std::vector<std::string> columns_;
+  fmt::memory_buffer line_;  // the row being built, reused
+};
+
+}  // namespace lawsim

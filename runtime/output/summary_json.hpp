@@ -1,0 +1,53 @@
+// The JSON form of a run's Summary.
+//
+// Per-state and per-input vectors become objects keyed by name ({"x": 0.5, "theta": 0.1}), so a
+// reader does not depend on the order of states. Absent optional times (not settled, not
+// diverged) and non-finite numbers are null.
+#pragma once
+
+#include <cassert>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "output/json.hpp"
+#include "simulation/summary.hpp"
+
+namespace lawsim {
+
+// Writes {names[0]: values[0], ...} as the next value.
+inline void write_named_values(JsonWriter& json, const std::vector<std::string>& names, const Eigen::VectorXd& values) {
+  assert(static_cast<Eigen::Index>(names.size()) == values.size());
+  json.begin_object();
+  for (std::size_t i = 0; i < names.size(); ++i) json.key(names[i]).number(values[static_cast<Eigen::Index>(i)]);
+  json.end_object();
+}
+
+// Writes the summary as the next value, an object with the members termination, final_time,
+// final_state, final_state_norm, settled, settling_time, diverged, divergence_time,
+// peak_abs_input, max_abs_state, accepted_steps, rejected_steps, rhs_evals, law_evals.
+inline void write_summary(JsonWriter& json, const Summary& s, const std::vector<std::string>& state_names,
+                          const std::vector<std::string>& input_names) {
+  json.begin_object();
+  json.key("termination").string(to_string(s.termination));
+  json.key("final_time").number(s.final_time);
+  json.key("final_state");
+  write_named_values(json, state_names, s.final_state);
+  json.key("final_state_norm").number(s.final_state_norm);
+  json.key("settled").boolean(s.settled);
+  json.key("settling_time").number(s.settling_time);
+  json.key("diverged").boolean(s.diverged());
+  json.key("divergence_time").number(s.divergence_time);
+  json.key("peak_abs_input");
+  write_named_values(json, input_names, s.peak_abs_input);
+  json.key("max_abs_state");
+  write_named_values(json, state_names, s.max_abs_state);
+  json.key("accepted_steps").integer(s.accepted_steps);
+  json.key("rejected_steps").integer(s.rejected_steps);
+  json.key("rhs_evals").integer(s.rhs_evals);
+  json.key("law_evals").integer(s.law_evals);
+  json.end_object();
+}
+
+}  // namespace lawsim
