@@ -17,7 +17,18 @@ add_library(lawgen_core STATIC
   laws/strict_feedback.cpp
   laws/linear_form.cpp
   laws/backstepping.cpp
+  laws/realize.cpp
+  laws/sliding_surface.cpp
+  laws/reaching_law.cpp
+  laws/derivation.cpp
+  laws/recipe_steps.cpp
   laws/recipe.cpp
+  transforms/working_system.cpp
+  transforms/coordinate_change.cpp
+  transforms/input_transform.cpp
+  check/definiteness.cpp
+  check/zero_dynamics.cpp
+  check/claims.cpp
   check/identity.cpp
   check/hurwitz.cpp
   emit/expr_graph.cpp
@@ -28,10 +39,11 @@ add_library(lawgen_core STATIC
   emit/templates.cpp
   emit/output_set.cpp
   emit/codegen.cpp
+  report/derivation_report.cpp
 )
 target_include_directories(lawgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lawgen_core
-  PUBLIC PkgConfig::GINAC tomlplusplus::tomlplusplus mstch::mstch
+  PUBLIC PkgConfig::GINAC tomlplusplus::tomlplusplus mstch::mstch Eigen3::Eigen
   PRIVATE lawgen_warnings)
 # GiNaC's custom functions register themselves in static initializers: keep them linked.
 set_target_properties(lawgen_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,5 +1,10 @@
 #include "check/hurwitz.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,17 +31,57 @@ std::string HurwitzResult::summary() const {
     if (k) os << "s" << (k > 1 ? "^" + std::to_string(k) : "");
     first = false;
   }
-  if (hurwitz) os << ": Hurwitz (all roots in the open left half-plane)";
+  if (hurwitz) os << ": Hurwitz";
   else if (right_half_plane_roots > 0) os << ": not Hurwitz, " << right_half_plane_roots << " root(s) in the right half-plane";
-  else os << ": not Hurwitz (roots on or symmetric about the imaginary axis)";
+  else os << ": not Hurwitz";
+  if (!roots.empty()) {
+    os << "; roots";
+    for (size_t i = 0; i < roots.size(); ++i) {
+      char buf[64];
+      // Multiple roots split numerically by ~eps^(1/m); the exact verdict is Routh's above.
+      const double re = std::fabs(roots[i].first) < 1e-6 ? 0.0 : roots[i].first;
+      const double im = roots[i].second;
+      const double tiny = 1e-2 * std::max(1.0, std::hypot(re, im));
+      if (im > tiny) {
+        std::snprintf(buf, sizeof buf, "%.3g ± %.3gi", re, im);
+      } else if (im < -tiny) {
+        continue;  // printed with its conjugate
+      } else {
+        std::snprintf(buf, sizeof buf, "%.3g", re);
+      }
+      os << (i ? ", " : " ") << buf;
+    }
+  }
   return os.str();
 }
+
+namespace {
+
+// Roots of a monic polynomial as eigenvalues of its companion matrix: for the report only; the
+// verdict is Routh's, exact.
+std::vector<std::pair<double, double>> numeric_roots(const std::vector<numeric>& p) {
+  const size_t n = p.size() - 1;
+  if (n == 0) return {};
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (size_t j = 0; j < n; ++j) c(0, static_cast<Eigen::Index>(j)) = -p[j + 1].to_double();
+  for (size_t i = 1; i < n; ++i) c(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i - 1)) = 1;
+  Eigen::EigenSolver<Eigen::MatrixXd> es(c, false);
+  std::vector<std::pair<double, double>> r;
+  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) r.push_back({es.eigenvalues()(i).real(), es.eigenvalues()(i).imag()});
+  std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second > b.second;
+  });
+  return r;
+}
+
+}  // namespace
 
 HurwitzResult routh_hurwitz(const std::vector<numeric>& p) {
   HurwitzResult r;
   r.charpoly = p;
   const size_t n = p.size() - 1;
   if (p.empty() || p[0] != 1) throw std::invalid_argument("routh_hurwitz: polynomial must be monic");
+  r.roots = numeric_roots(p);
   if (n == 0) {
     r.hurwitz = true;
     r.right_half_plane_roots = 0;
@@ -60,8 +105,11 @@ HurwitzResult routh_hurwitz(const std::vector<numeric>& p) {
   }
   for (size_t k = 0; k <= n; ++k) r.routh_first_column.push_back(rows[k][0]);
   if (degenerate || r.routh_first_column.back().is_zero()) {
+    // A zero pivot: some roots lie on or symmetric about the imaginary axis, so the polynomial is
+    // not Hurwitz; the right half-plane roots are then counted from the numerical roots.
     r.hurwitz = false;
-    r.right_half_plane_roots = -1;
+    r.right_half_plane_roots = 0;
+    for (const auto& z : r.roots) r.right_half_plane_roots += z.first > 1e-9 ? 1 : 0;
     return r;
   }
   int changes = 0;

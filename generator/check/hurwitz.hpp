@@ -16,7 +16,9 @@ struct HurwitzResult {
   bool hurwitz = false;
   std::vector<GiNaC::numeric> charpoly;  // monic, highest degree first
   std::vector<GiNaC::numeric> routh_first_column;
-  int right_half_plane_roots = -1;  // -1 when the Routh test degenerates (a zero pivot)
+  // Counted by Routh's sign changes, or from the numerical roots when Routh's array degenerates.
+  int right_half_plane_roots = -1;
+  std::vector<std::pair<double, double>> roots;  // numerical (re, im), sorted by decreasing real part
   std::string summary() const;      // e.g. "Hurwitz: s^2 + 2*s + 1" or "2 roots in the right half-plane"
 };
 

@@ -63,7 +63,8 @@ IdentityResult check_identity(const ex& lhs, const ex& rhs, const IdentityOption
   }
 
   std::mt19937_64 rng(options.seed);
-  const auto syms = symbols_in(diff);
+  auto syms = symbols_in(lhs);  // both sides: symbols may cancel in the difference
+  for (const auto& kv : symbols_in(rhs)) syms.insert(kv);
   res.method = functions ? IdentityMethod::RandomFloat : IdentityMethod::RandomExact;
   res.points = options.points;
   const numeric tolerance = GiNaC::ex_to<numeric>(GiNaC::pow(numeric(10), -30));

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "emit/codegen.hpp"
+#include "report/derivation_report.hpp"
 #include "spec/errors.hpp"
 #include "spec/project.hpp"
 
@@ -49,9 +50,17 @@ int run_generate(const Options& o) {
 
 int run_check(const Options& o) {
   auto project = lawgen::load_project(o.spec, lawgen::Overrides::parse(o.set));
-  for (const auto& law : project->laws) {
-    std::cout << law.qualified_name() << ": " << law.title << "\n";
-    for (const auto& line : law.definition) std::cout << "    " << line << "\n";
+  for (const auto& law : project->laws) std::cout << "law " << law.qualified_name() << ": " << law.title << "\n";
+  std::cout << "\n";
+  for (const auto& v : lawgen::report::design_verdicts(*project)) std::cout << v << "\n";
+  for (const auto& d : project->designs) {
+    std::cout << "\n" << (d.section.empty() ? "" : "§" + d.section + " ") << d.title << " (" << d.source << ")\n";
+    for (const auto& a : d.assumptions) std::cout << "  assumes (not realizable): " << a << "\n";
+    for (const auto& c : d.claims)
+      std::cout << "  (" << c.eq << ") " << lawgen::verdict_name(c.verdict) << ": " << c.what
+                << (c.verdict == lawgen::Verdict::Agrees ? "" : "\n      " + c.note) << "\n";
+    for (const auto& lc : d.law_checks)
+      std::cout << "  " << lc.law << " law on " << lc.model << ": " << (lc.holds ? "ok" : "FAILS") << ": " << lc.detail << "\n";
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "emit/codegen.hpp"
 
 #include "emit/function_emitter.hpp"
+#include "report/derivation_report.hpp"
 #include "emit/math_printer.hpp"
 #include "symbolic/traverse.hpp"
 #include "util/fnv1a.hpp"
@@ -177,9 +178,26 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   }
   for (size_t i = 0; i < l.ctrl_init.size(); ++i) init_list += (i ? ", " : "") + shortest(l.ctrl_init[i]);
 
+  mstch::array maps;
+  if (l.true_plant) {
+    std::vector<GiNaC::ex> tp;
+    for (const auto& prm : l.true_plant->params) tp.push_back(prm.symbol);
+    const EmittedFunction from = emit_function(
+        {"design_state_from_plant", {{"plant_state", l.true_plant->state_ex()}, {"plant_params", tp}}, {{"design_state", l.design_from_plant}}});
+    const EmittedFunction to = emit_function(
+        {"plant_state_from_design", {{"design_state", p.state_ex()}, {"plant_params", tp}}, {{"plant_state", l.plant_from_design}}});
+    maps.push_back(mstch::map{
+        {"true_plant", l.true_plant->name},
+        {"from", function_context(from, {"The design model's state from the state of " + l.true_plant->name +
+                                         " (the recipe's coordinate changes); plant_params are " + l.true_plant->name + "'s."})},
+        {"to", function_context(to, {"The state of " + l.true_plant->name + " from the design model's (the inverse map)."})}});
+  }
+
   std::vector<const SourceFile*> srcs;
   if (const SourceFile* s = source(project, p.source)) srcs.push_back(s);
   if (const SourceFile* s = source(project, l.source)) srcs.push_back(s);
+  for (const auto& a : l.also_from)
+    if (const SourceFile* s = source(project, a)) srcs.push_back(s);
   mstch::map ctx{{"namespace", l.identifier()},
                  {"qualified_name", l.qualified_name()},
                  {"title", l.title},
@@ -199,13 +217,14 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
                  {"param_doc", lines(param_doc(params))},
                  {"monitor_names", name_list(mon_names)},
                  {"eval", function_context(eval, eval_doc)},
-                 {"monitors", function_context(monitors, mon_doc)}};
+                 {"monitors", function_context(monitors, mon_doc)},
+                 {"maps", maps}};
   merge(ctx, banner(o, l.source, fingerprint(srcs)));
   return t.render("law.hpp.mustache", ctx);
 }
 
 std::string render_registry(const Project& project, const TemplateSet& t, const CodegenOptions& o) {
-  mstch::array includes, plants, laws;
+  mstch::array includes, plants, laws, maps;
   for (const auto& p : project.plants) {
     includes.push_back(plant_header(p));
     plants.push_back(mstch::map{{"id", p.name},
@@ -224,10 +243,14 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
                               {"has_ctrl", !l.ctrl_state.empty()},
                               {"has_params", !(l.params.empty() && l.plant->params.empty())},
                               {"has_monitors", !l.monitors.empty()}});
+    if (l.true_plant)
+      maps.push_back(mstch::map{{"id", l.identifier()}, {"namespace", l.identifier()}, {"true_plant_id", l.true_plant->name}});
   }
   mstch::map ctx{{"includes", includes},
                  {"plants", plants},
                  {"laws", laws},
+                 {"maps", maps},
+                 {"num_maps", std::to_string(maps.size())},
                  {"num_plants", std::to_string(project.plants.size())},
                  {"num_laws", std::to_string(project.laws.size())}};
   merge(ctx, banner(o, project.label, project.fingerprint));
@@ -247,6 +270,7 @@ OutputSet generate_code(const Project& project, const TemplateSet& templates, co
   for (const auto& p : project.plants) out.add(plant_header(p), render_plant(project, p, templates, options));
   for (const auto& l : project.laws) out.add(law_header(l), render_law(project, l, templates, options));
   out.add("registry.hpp", render_registry(project, templates, options));
+  out.add("report/derivation.md", report::derivation_report(project, templates, options.version));
   return out;
 }
 

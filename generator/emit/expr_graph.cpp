@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "util/fnv1a.hpp"
 
@@ -55,12 +56,15 @@ ExprGraph::ExprGraph(std::vector<ex> symbols, std::vector<std::string> names)
 bool ExprGraph::before(NodeKind parent, int a, int b) const {
   const Node& x = node(a);
   const Node& y = node(b);
+  // The order is blind to the signs of terms (abs_hash), so that a sum and its negative order
+  // their terms alike and sign_normal() is well defined.
   // Sums read in state order (x1 + x2 + ...); products put plain factors before calls and sums
   // (u1*sin(theta), c*(x + y)).
   if (parent == NodeKind::Mul && kind_rank(x.kind) != kind_rank(y.kind)) return kind_rank(x.kind) < kind_rank(y.kind);
   if (x.first_symbol != y.first_symbol) return x.first_symbol < y.first_symbol;
   if (kind_rank(x.kind) != kind_rank(y.kind)) return kind_rank(x.kind) < kind_rank(y.kind);
   if (x.size != y.size) return x.size < y.size;
+  if (x.abs_hash != y.abs_hash) return x.abs_hash < y.abs_hash;
   return x.hash < y.hash;
 }
 
@@ -82,6 +86,17 @@ int ExprGraph::intern(Node n) {
     n.size = std::min<long>(n.size + c.size, 1L << 40);
   }
   n.hash = f.value();
+  if (n.kind == NodeKind::Mul && n.value.is_negative()) {
+    Fnv1a fa;
+    fa.u64(static_cast<std::uint64_t>(n.kind));
+    fa.field(rational_text(-n.value));
+    fa.field(std::string());
+    fa.field(n.function);
+    for (int a : n.args) fa.u64(node(a).hash);
+    n.abs_hash = fa.value();
+  } else {
+    n.abs_hash = n.hash;
+  }
 
   auto it = by_hash_.find(n.hash);
   if (it != by_hash_.end()) {
@@ -105,6 +120,39 @@ int ExprGraph::number(const numeric& v) {
 }
 
 int ExprGraph::add(const ex& e) { return convert(e); }
+
+int ExprGraph::negate(int id) {
+  Node n = node(id);
+  switch (n.kind) {
+    case NodeKind::Number: return number(-n.value);
+    case NodeKind::Mul:
+      n.value = -n.value;
+      if (n.args.size() == 1 && n.value == 1) return n.args[0];
+      return intern(std::move(n));
+    case NodeKind::Add: {
+      Node m;
+      m.kind = NodeKind::Add;
+      m.value = -n.value;
+      for (int a : n.args) m.args.push_back(negate(a));
+      return intern(std::move(m));
+    }
+    default: {
+      Node m;
+      m.kind = NodeKind::Mul;
+      m.value = -1;
+      m.args = {id};
+      return intern(std::move(m));
+    }
+  }
+}
+
+std::pair<int, bool> ExprGraph::sign_normal(int id) {
+  const Node& n = node(id);
+  if (n.kind != NodeKind::Add || n.args.empty()) return {id, false};
+  const Node& first = node(n.args.front());
+  if (first.kind == NodeKind::Mul && first.value.is_negative()) return {negate(id), true};
+  return {id, false};
+}
 
 int ExprGraph::convert(const ex& e) {
   auto hit = memo_.find(e);
@@ -146,6 +194,11 @@ int ExprGraph::convert(const ex& e) {
       else n.args.push_back(convert(t));
     }
     if (!n.value.is_rational()) throw std::invalid_argument("ExprGraph: non-rational coefficient");
+    for (int& a : n.args) {
+      const auto [normal, negated] = sign_normal(a);
+      a = normal;
+      if (negated) n.value = -n.value;
+    }
     if (n.args.size() == 1 && n.value == 1) id = n.args[0];
     else id = intern(std::move(n));
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
@@ -155,7 +208,11 @@ int ExprGraph::convert(const ex& e) {
       n.kind = NodeKind::Pow;
       n.value = GiNaC::ex_to<numeric>(expo);
       n.args.push_back(convert(e.op(0)));
+      bool negated = false;
+      if (n.value.is_integer()) std::tie(n.args[0], negated) = sign_normal(n.args[0]);
       id = intern(std::move(n));
+      // (-b)^n = -(b^n) for odd n; for even n the sign is simply gone.
+      if (negated && GiNaC::ex_to<numeric>(expo).is_odd()) id = negate(id);
     } else {
       Node n;
       n.kind = NodeKind::Call;
@@ -171,7 +228,13 @@ int ExprGraph::convert(const ex& e) {
     n.kind = NodeKind::Call;
     n.function = name;
     for (size_t i = 0; i < e.nops(); ++i) n.args.push_back(convert(e.op(i)));
+    // Odd functions take the sign out of a sum argument, even ones drop it.
+    static const std::set<std::string> odd{"sin", "tan", "atan", "tanh", "sinh", "asin", "sign", "sat"};
+    static const std::set<std::string> even{"cos", "cosh", "abs"};
+    bool negated = false;
+    if (n.args.size() == 1 && (odd.count(name) || even.count(name))) std::tie(n.args[0], negated) = sign_normal(n.args[0]);
     id = intern(std::move(n));
+    if (negated && odd.count(name)) id = negate(id);
   } else if (GiNaC::is_a<GiNaC::fderivative>(e)) {
     throw std::invalid_argument("ExprGraph: formal derivative of a non-differentiable function (sat?)");
   } else {

@@ -36,6 +36,7 @@ struct Node {
   std::string function;
   std::vector<int> args;
   std::uint64_t hash = 0;
+  std::uint64_t abs_hash = 0;  // as hash, but blind to the sign of a Mul's coefficient
   int first_symbol = INT_MAX;  // smallest symbol index below this node: the ordering key
   long size = 1;               // nodes of the expanded tree, saturating
 };
@@ -64,6 +65,11 @@ class ExprGraph {
   int convert(const GiNaC::ex& e);
   int number(const GiNaC::numeric& v);
   int intern(Node n);
+  int negate(int id);
+  // A sum and its negative are one expression up to sign; GiNaC keeps the sign inside or outside
+  // a product depending on its run-dependent term order. Returns the sum with its first term (in
+  // the sign-blind canonical order) positive, and whether it had to be negated.
+  std::pair<int, bool> sign_normal(int id);
   bool before(NodeKind parent, int a, int b) const;  // canonical order of siblings
 
   std::vector<GiNaC::ex> symbols_;

@@ -91,7 +91,11 @@ class MathPrinter {
     if (latex_) {
       auto join = [&](const numeric& c, const std::vector<Text>& fs) {
         std::string s = c == 1 && !fs.empty() ? "" : num_text(c);  // \frac{x^2}{2}, not \frac{1 x^2}{2}
-        for (const Text& f : fs) s += (s.empty() ? "" : (s.back() >= '0' && s.back() <= '9' && f.s[0] >= '0' && f.s[0] <= '9' ? " \\cdot " : " ")) + paren(f, kPower).s;
+        // A lone factor of a \frac needs no parentheses; several are a product.
+        const bool lone = s.empty() && fs.size() == 1;
+        for (const Text& f : fs)
+          s += (s.empty() ? "" : (s.back() >= '0' && s.back() <= '9' && f.s[0] >= '0' && f.s[0] <= '9' ? " \\cdot " : " ")) +
+               (lone ? f.s : paren(f, kPower).s);
         return s;
       };
       if (den.empty() && cd == 1) return {join(cn, num), kProduct};
@@ -110,6 +114,7 @@ class MathPrinter {
   }
 
   Text power(int base, const numeric& e) {
+    if (e == 1) return print(base);
     const Text b = print(base);
     if (latex_) {
       if (e == numeric(1, 2)) return {"\\sqrt{" + b.s + "}", kAtom};
@@ -146,7 +151,7 @@ class MathPrinter {
   bool latex_;
 };
 
-std::string print_with_order(const GiNaC::ex& e, const SymbolOrder& order, MathStyle style) {
+std::string print_with_order(const GiNaC::ex& e, const SymbolOrder& order, MathStyle style, long max_nodes) {
   std::vector<GiNaC::ex> syms;
   std::vector<std::string> names, spelling;
   auto known = [&](const GiNaC::ex& s) {
@@ -178,7 +183,7 @@ std::string print_with_order(const GiNaC::ex& e, const SymbolOrder& order, MathS
     }
   for (const auto& s : syms) spelling.push_back(spell(s));
   ExprGraph g(syms, names);
-  return print_math(g, g.add(e), spelling, style);
+  return print_math(g, g.add(e), spelling, style, max_nodes);
 }
 
 }  // namespace
@@ -186,17 +191,17 @@ std::string print_with_order(const GiNaC::ex& e, const SymbolOrder& order, MathS
 std::string print_math(const ExprGraph& g, int id, const std::vector<std::string>& spelling, MathStyle style,
                        long max_nodes) {
   if (g.node(id).size > max_nodes) {
-    const std::string what = "expression of " + std::to_string(g.node(id).size) + " tree nodes, not printed";
+    const std::string what = "an expression of " + std::to_string(g.node(id).size) + " terms, too long to print";
     return style == MathStyle::Latex ? "\\text{(" + what + ")}" : "(" + what + ")";
   }
   return MathPrinter(g, spelling, style).print(id).s;
 }
 
-std::string to_text(const GiNaC::ex& e, const SymbolOrder& order) {
-  return print_with_order(e, order, MathStyle::Text);
+std::string to_text(const GiNaC::ex& e, const SymbolOrder& order, long max_nodes) {
+  return print_with_order(e, order, MathStyle::Text, max_nodes);
 }
-std::string to_latex(const GiNaC::ex& e, const SymbolOrder& order) {
-  return print_with_order(e, order, MathStyle::Latex);
+std::string to_latex(const GiNaC::ex& e, const SymbolOrder& order, long max_nodes) {
+  return print_with_order(e, order, MathStyle::Latex, max_nodes);
 }
 
 }  // namespace lawgen::emit

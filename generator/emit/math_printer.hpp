@@ -26,7 +26,7 @@ struct SymbolOrder {
   std::vector<GiNaC::ex> order;
   std::vector<std::pair<GiNaC::ex, std::string>> latex;
 };
-std::string to_text(const GiNaC::ex& e, const SymbolOrder& order = {});
-std::string to_latex(const GiNaC::ex& e, const SymbolOrder& order = {});
+std::string to_text(const GiNaC::ex& e, const SymbolOrder& order = {}, long max_nodes = 4000);
+std::string to_latex(const GiNaC::ex& e, const SymbolOrder& order = {}, long max_nodes = 4000);
 
 }  // namespace lawgen::emit

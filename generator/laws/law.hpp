@@ -25,6 +25,7 @@ struct Law {
   std::string name;    // identifier, unique per plant, e.g. "bs"
   std::string title;   // one line
   std::string source;  // recipe file label
+  std::vector<std::string> also_from;  // labels of files the recipe included
   const Plant* plant = nullptr;
   std::vector<GiNaC::realsymbol> ctrl_state;
   std::vector<double> ctrl_init;
@@ -33,6 +34,12 @@ struct Law {
   std::vector<GiNaC::ex> ctrl_rhs;
   std::vector<NamedExpr> monitors;
   std::vector<std::string> definition;  // plain-text lines restating the symbolic definition
+
+  // For a law on a design model: the model's state from the true plant's and back (the
+  // recipe's coordinate changes), so that a scenario can start both from one initial condition.
+  const Plant* true_plant = nullptr;
+  std::vector<GiNaC::ex> design_from_plant;  // in the true plant's states and parameters
+  std::vector<GiNaC::ex> plant_from_design;  // in the design model's states and the parameters
 
   std::string qualified_name() const { return plant->name + "." + name; }
   std::string identifier() const { return plant->name + "_" + name; }

@@ -1,36 +1,53 @@
 #include "laws/recipe.hpp"
 
+#include <set>
+
+#include "check/definiteness.hpp"
+#include "check/hurwitz.hpp"
 #include "check/identity.hpp"
 #include "emit/math_printer.hpp"
-#include "laws/backstepping.hpp"
+#include "laws/recipe_steps.hpp"
 #include "model/integrator_chain.hpp"
 #include "spec/parameters.hpp"
 #include "spec/toml_table.hpp"
+#include "symbolic/evaluate.hpp"
+#include "symbolic/functions.hpp"
+#include "symbolic/lie.hpp"
+#include "symbolic/traverse.hpp"
 
 namespace lawgen {
 
+using GiNaC::ex;
+
 namespace {
 
-// The design model a recipe names: built once per project, shared by recipes that name it again
-// with the same definition.
-Plant& design_model(Project& project, TomlTable& t) {
+std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
+
+// --- the model a recipe starts from ------------------------------------------------------------
+
+const Plant& start_model(Project& project, TomlTable& t) {
+  if (t.has("plant")) {
+    const std::string name = t.string("plant");
+    const Plant* p = project.find_plant(name);
+    if (!p) throw SpecError(t.where("plant"), "no plant named '" + name + "'");
+    t.finish();
+    return *p;
+  }
   const std::string kind = t.string("kind");
   if (kind != "integrator_chain")
-    throw SpecError(t.where("kind"), "unknown design model kind '" + kind + "' (known: integrator_chain)");
+    throw SpecError(t.where("kind"), "unknown model kind '" + kind + "' (known: integrator_chain; or plant = \"...\")");
   const std::string name = t.string("name");
   const long order = t.integer("order");
   if (order < 1 || order > 64) throw SpecError(t.where("order"), "order must be between 1 and 64");
   const std::string prefix = t.optional_string("state_prefix").value_or("x");
   const std::string input = t.optional_string("input").value_or("u");
   t.finish();
-
   if (Plant* existing = project.find_plant(name)) {
     if (existing->state.size() != static_cast<size_t>(order) || existing->input.size() != 1 ||
         existing->input[0].get_name() != input || existing->state[0].get_name() != prefix + "1")
-      throw SpecError(t.where("name"), "design model '" + name + "' is already defined differently");
+      throw SpecError(t.where("name"), "model '" + name + "' is already defined differently");
     return *existing;
   }
-  if (name == project.main_plant().name) throw SpecError(t.where("name"), "'" + name + "' is the spec's plant");
   project.scopes.emplace_back(&project.root());
   Scope& scope = project.scopes.back();
   Plant p;
@@ -39,61 +56,433 @@ Plant& design_model(Project& project, TomlTable& t) {
   } catch (const std::invalid_argument& e) {
     throw SpecError(t.where("name"), e.what());
   }
-  p.source = "built-in design model";
+  p.source = "built-in model";
   project.plants.push_back(std::move(p));
   project.plant_scopes[name] = &scope;
   return project.plants.back();
 }
 
-void build_backstepping(Project& project, Law law, TomlTable& section, Scope& scope, Overrides& overrides) {
-  const Plant& plant = *law.plant;
-  if (plant.input.size() != 1)
-    throw SpecError(section.where(), "backstepping here needs a single-input model ('" + plant.name + "' has " +
-                                         std::to_string(plant.input.size()) + " inputs)");
-  StrictFeedbackChain chain;
+// --- laws from the derivation ------------------------------------------------------------------
+
+// The closed-loop field of `law` on its plant: plant states then controller states.
+void closed_loop(const Law& law, std::vector<ex>& states, std::vector<ex>& field) {
+  states = law.plant->state_ex();
+  field = law.plant->field_with(law.output);
+  for (size_t i = 0; i < law.ctrl_state.size(); ++i) {
+    states.push_back(law.ctrl_state[i]);
+    field.push_back(law.ctrl_rhs[i]);
+  }
+}
+
+// Linearization of the closed loop at the origin: is the origin an equilibrium, and is it
+// Hurwitz? The switching term of sign() has derivative 0 and is left out (it is recorded); sat()
+// is linear near 0; laws with |s|^(1/2) are not differentiable there and are not linearized.
+LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exmap& values) {
+  LawCheck c;
+  c.law = which;
+  c.model = law.plant->name;
+  c.what = "closed-loop linearization at the origin";
+  std::vector<ex> states, field;
+  closed_loop(law, states, field);
+  GiNaC::exmap origin;
+  for (const auto& s : states) origin[s] = 0;
+  const ex w = GiNaC::wild(0);
+  bool switching = false, smooth = true;
+  for (auto& f : field) {
+    for_each_node(f, [&](const ex& x) {
+      if (!GiNaC::is_a<GiNaC::function>(x)) return;
+      const std::string n = GiNaC::ex_to<GiNaC::function>(x).get_name();
+      switching = switching || n == "sign";
+      smooth = smooth && n != "abs";
+    });
+    f = substitute(f, values).subs(sat(w) == w);
+  }
+  if (!smooth) {
+    c.holds = false;
+    c.detail = "not differentiable at the origin (|s|^(1/2) terms); not linearized";
+    return c;
+  }
+  std::string offset;
+  for (size_t i = 0; i < states.size(); ++i) {
+    const ex v = canonical_simplify(substitute(field[i], origin));
+    if (!v.is_zero()) offset += (offset.empty() ? "" : ", ") + name_of(states[i]) + "' = " + emit::to_text(v);
+  }
+  if (!offset.empty()) {
+    c.holds = false;
+    c.detail = "the origin is not an equilibrium of the closed loop: " + offset + " there";
+    return c;
+  }
   try {
-    chain = as_strict_feedback(plant.state_ex(), plant.rhs, plant.input[0]);
+    const HurwitzResult h = routh_hurwitz(jacobian_at(field, states, {}));
+    c.holds = h.hurwitz;
+    c.detail = h.summary() + (switching ? " (switching terms sign(.) excluded)" : "");
   } catch (const std::invalid_argument& e) {
-    throw SpecError(section.where(), e.what());
+    c.holds = false;
+    c.detail = std::string("not decided: ") + e.what();
   }
+  return c;
+}
 
-  const std::vector<double> defaults = section.numbers("gains");
-  if (defaults.size() != chain.order())
-    throw SpecError(section.where("gains"), "needs " + std::to_string(chain.order()) + " gains (one per state), got " +
-                                                std::to_string(defaults.size()));
-  std::vector<GiNaC::ex> gains;
-  for (size_t i = 0; i < defaults.size(); ++i) {
-    Location where = section.where("gains");
-    where.key += "[" + std::to_string(i) + "]";
-    law.params.push_back(make_parameter("c" + std::to_string(i + 1), defaults[i],
-                                        "backstepping gain of error e" + std::to_string(i + 1), true, where, scope,
-                                        overrides));
-    gains.push_back(law.params.back().symbol);
-  }
-  section.finish();
-
-  const BacksteppingDesign d = backstep(chain, gains);
-  const BacksteppingCheck check = verify_backstepping(d);
-  if (!check.error_dynamics.holds || !check.lyapunov_rate.holds)
-    throw DerivationError("backstepping identities fail for " + law.qualified_name() + ": " +
-                          check.error_dynamics.witness + " " + check.lyapunov_rate.witness);
-
-  law.output = {d.control()};
-  for (size_t i = 0; i < d.error.size(); ++i) law.monitors.push_back({"e" + std::to_string(i + 1), d.error[i]});
-  law.monitors.push_back({"V", d.lyapunov});
-
-  const size_t n = chain.order();
-  const std::string u = plant.input[0].get_name();
-  law.definition = {
-      "Recursive backstepping on the strict-feedback chain " + plant.title + ":",
-      "  e1 = " + GiNaC::ex_to<GiNaC::symbol>(chain.states[0]).get_name() + ", alpha1 = (-c1*e1 - f1)/g1,",
-      "  e_i = xi_i - alpha_{i-1},  alpha_i = (-c_i*e_i - g_{i-1}*e_{i-1} - f_i + d/dt alpha_{i-1})/g_i,",
-      "  " + u + " = alpha_" + std::to_string(n) + ".",
-      "V = sum_i e_i^2/2 and V' = -sum_i c_i*e_i^2 along the closed loop:",
-      "  error dynamics e_i' = -g_{i-1}*e_{i-1} - c_i*e_i + g_i*e_{i+1}: " + check.error_dynamics.how() + ";",
-      "  V' identity: " + check.lyapunov_rate.how() + ".",
-  };
+void add_law(Project& project, Law law) {
+  for (const auto& other : project.laws)
+    if (other.plant == law.plant && other.name == law.name)
+      throw SpecError(Location{law.source, "law.name", 0, 0}, "a law named '" + law.qualified_name() + "' exists already");
   project.laws.push_back(std::move(law));
+}
+
+Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
+  Law law = base;
+  law.plant = &start;
+  const WorkingSystem& w = d.ws;
+  for (const auto& u : w.plant_inputs) law.output.push_back(w.in_plant_terms(u));
+  for (const auto& c : w.ctrl_states) {
+    int found = -1;
+    for (size_t i = 0; i < w.states.size(); ++i)
+      if (w.in_plant_terms(w.states[i]).is_equal(c)) found = static_cast<int>(i);
+    if (found < 0) throw DerivationError("controller state '" + name_of(c) + "' is not a coordinate of the design");
+    law.ctrl_state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(c));
+    law.ctrl_rhs.push_back(w.in_plant_terms(w.rhs[static_cast<size_t>(found)]));
+    law.ctrl_init.push_back(0);
+  }
+  for (const auto& m : d.monitors) law.monitors.push_back({m.name, w.in_plant_terms(m.value)});
+  return law;
+}
+
+// The maps between the true plant's state and the design model's, when both are pure
+// coordinate changes (no controller states involved).
+void attach_design_maps(const Derivation& d, Law& law) {
+  const WorkingSystem& w = d.at_snapshot;
+  std::vector<ex> from, to;
+  for (const auto& s : w.states) from.push_back(w.in_plant_terms(s));
+  for (const auto& x : w.plant_state) to.push_back(substitute(x, d.to_design));
+  for (const auto& c : w.ctrl_states)
+    for (const auto& e : from)
+      if (contains_symbol(e, c)) return;
+  law.true_plant = w.plant;
+  law.design_from_plant = from;
+  law.plant_from_design = to;
+}
+
+// The law on the design model: the inputs the design model had when it was declared, as chosen
+// since, in the model's own symbols.
+Law derived_on_design(const Derivation& d, const Law& base) {
+  Law law = base;
+  law.plant = d.design_model;
+  const WorkingSystem& w = d.ws;
+  for (const auto& u : d.design_inputs) {
+    auto it = w.realized.find(u);
+    if (it == w.realized.end()) throw DerivationError("the design model's input '" + name_of(u) + "' is never chosen");
+    law.output.push_back(substitute(it->second, d.to_design));
+  }
+  for (const auto& c : w.ctrl_states) {
+    if (d.to_design.count(c)) continue;  // a state of the design model itself
+    const int i = w.index_of(c);
+    law.ctrl_state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(c));
+    law.ctrl_rhs.push_back(substitute(w.rhs[static_cast<size_t>(i)], d.to_design));
+    law.ctrl_init.push_back(0);
+  }
+  for (const auto& m : d.monitors) law.monitors.push_back({m.name, substitute(m.value, d.to_design)});
+  attach_design_maps(d, law);
+  return law;
+}
+
+// --- the thesis' notation and claims -----------------------------------------------------------
+
+struct Thesis {
+  std::string section, title, summary;
+  Scope* scope = nullptr;
+  std::vector<ex> symbols;  // declared thesis symbols, in order
+  ThesisNotation notation;
+  GiNaC::exmap printed;  // [thesis_law.define]: thesis symbols -> the thesis' own printed choices
+};
+
+Thesis read_thesis(Project& project, TomlTable& t, Scope& recipe_scope, const Derivation& d) {
+  Thesis th;
+  th.section = t.string("section");
+  th.title = t.string("title");
+  th.summary = t.optional_string("summary").value_or("");
+  project.scopes.emplace_back(&recipe_scope);
+  th.scope = &project.scopes.back();
+  std::map<std::string, std::string> latex;
+  if (auto l = t.optional_table("latex")) {
+    for (const auto& k : l->keys_in_file_order()) latex[k] = l->string(k);
+    l->finish();
+  }
+  if (t.has("symbols"))
+    for (const auto& n : t.strings("symbols"))
+      th.symbols.push_back(declare_symbol(*th.scope, n, t.where("symbols"), latex.count(n) ? latex.at(n) : ""));
+  else
+    t.accept("symbols");
+  auto read_map = [&](const std::string& key, GiNaC::exmap& into, bool quantities) {
+    auto table = t.optional_table(key);
+    if (!table) return;
+    for (const auto& k : table->keys_in_file_order()) {
+      const ex sym = th.scope->contains(k) ? th.scope->lookup(k) : ex();
+      if (!GiNaC::is_a<GiNaC::symbol>(sym)) throw SpecError(table->where(k), "'" + k + "' is not a declared symbol");
+      if (quantities) {
+        const std::string q = table->string(k);
+        try {
+          into[sym] = d.quantity(q);
+        } catch (const std::out_of_range& e) {
+          throw SpecError(table->where(k), e.what());
+        }
+      } else {
+        const SourcedText text = table->text(k);
+        into[sym] = parse_expression(text.text, *th.scope, text.where);
+      }
+    }
+    table->finish();
+  };
+  read_map("meaning", th.notation.meaning, false);
+  read_map("bind", th.notation.bound, true);
+  read_map("display", th.notation.display, false);
+  t.finish();
+  for (const auto& s : d.ws.states) th.notation.order.order.push_back(s);
+  // The thesis' displayed equations are for its own gains: the recipe's parameter defaults.
+  for (const auto& p : d.params) th.notation.fixed[p.symbol] = exact_value(p.value);
+  return th;
+}
+
+void finish_order(Thesis& th, const Derivation& d) {
+  // Print thesis symbols in their declared order, after the design's states, with their LaTeX.
+  auto& o = th.notation.order;
+  std::set<std::string> seen;
+  std::vector<ex> order;
+  auto push = [&](const ex& s) {
+    if (seen.insert(name_of(s)).second) order.push_back(s);
+  };
+  for (const auto& s : d.at_snapshot.states) push(s);
+  for (const auto& s : o.order) push(s);
+  for (const auto& s : th.symbols) push(s);
+  o.order = order;
+  for (const auto& s : o.order) o.latex.push_back({s, th.scope->latex_of(name_of(s))});
+}
+
+std::set<std::string> free_set(TomlTable& c) {
+  std::set<std::string> f;
+  if (c.has("free"))
+    for (const auto& s : c.strings("free")) f.insert(s);
+  else
+    c.accept("free");
+  return f;
+}
+
+ClaimOutcome evaluate_claim(TomlTable& c, const Thesis& th, const Derivation& d, const std::vector<LawCheck>& checks);
+
+ClaimOutcome check_claim(TomlTable& c, const Thesis& th, const Derivation& d, const std::vector<LawCheck>& checks) {
+  const bool final_law = c.boolean("final", false);
+  ClaimOutcome o = evaluate_claim(c, th, d, checks);
+  o.kind = c.optional_string("kind").value_or("expression");
+  o.final_law = final_law;
+  if (o.kind == "stable") {
+    o.law = c.string("law");
+    o.model = c.string("model");
+  }
+  return o;
+}
+
+ClaimOutcome evaluate_claim(TomlTable& c, const Thesis& th, const Derivation& d, const std::vector<LawCheck>& checks) {
+  const std::string eq = c.string("eq");
+  const std::string what = c.string("what");
+  const std::string kind = c.optional_string("kind").value_or("expression");
+  const std::string lhs = c.optional_string("lhs").value_or("");
+  const std::string lhs_tex = lhs.empty() ? "" : lhs + " = ";
+  ClaimOutcome o;
+  o.eq = eq;
+  o.what = what;
+  auto thesis_text = [&](ClaimOutcome& out) {
+    if (c.has("thesis")) {
+      const SourcedText t = c.text("thesis");
+      const ex e = parse_expression(t.text, *th.scope, t.where);
+      out.thesis_tex = lhs_tex + emit::to_latex(e, th.notation.order);
+      out.thesis_text = emit::to_text(e, th.notation.order);
+    } else {
+      c.accept("thesis");
+    }
+    if (c.has("says")) out.thesis_tex = c.string("says");
+    else c.accept("says");
+  };
+  auto step_of = [&]() { return c.string("step"); };
+
+  if (kind == "expression" || kind == "equation") {
+    const SourcedText t = c.text("thesis");
+    const ex thesis = parse_expression(t.text, *th.scope, t.where);
+    const std::set<std::string> free = free_set(c);
+    ex derived;
+    if (kind == "expression") {
+      const std::string q = c.string("quantity");
+      try {
+        derived = d.quantity(q);
+      } catch (const std::out_of_range& e) {
+        throw SpecError(c.where("quantity"), e.what());
+      }
+    } else {
+      // thesis: lhs_expr = thesis. The derived right side is the left side in thesis terms.
+      const SourcedText l = c.text("lhs_expr");
+      const ex left = parse_expression(l.text, *th.scope, l.where);
+      derived = th.notation.resolve(left, free);
+    }
+    c.accept("says");
+    // fixed = false compares with the gains symbolic (a slip k for k1 vanishes at k = k1 = 1).
+    if (!c.boolean("fixed", true)) {
+      ThesisNotation symbolic = th.notation;
+      symbolic.fixed.clear();
+      return compare_claim(eq, what, lhs_tex, thesis, derived, symbolic, free);
+    }
+    return compare_claim(eq, what, lhs_tex, thesis, derived, th.notation, free);
+  }
+  thesis_text(o);
+  if (kind == "realizable") {
+    const std::string s = step_of();
+    auto it = d.realizations.find(s);
+    if (it == d.realizations.end()) throw SpecError(c.where("step"), "no realize step named '" + s + "'");
+    o.verdict = it->second.realizable ? Verdict::Agrees : Verdict::NotRealizable;
+    o.note = it->second.explanation;
+    o.derived_tex = it->second.realizable ? o.thesis_tex : "\\text{no input choice achieves this}";
+  } else if (kind == "negative" && c.has("quantity")) {
+    // V' of the thesis' own premises (a formal expression in free symbols): negative or not?
+    const std::string q = c.string("quantity");
+    ex v;
+    try {
+      v = d.quantity(q);
+    } catch (const std::out_of_range& e) {
+      throw SpecError(c.where("quantity"), e.what());
+    }
+    std::vector<ex> vars;
+    for (const auto& [name, sym] : symbols_in(v))
+      if (!d.param_values.count(sym)) vars.push_back(sym);
+    const NegativityResult neg = check_negative(v, vars, d.param_values);
+    o.verdict = neg.holds() ? Verdict::Agrees : Verdict::DoesNotFollow;
+    o.note = neg.detail;
+    o.derived_tex = lhs_tex + emit::to_latex(simplify_sign_products(canonical_simplify(v)), th.notation.order, 120);
+    c.accept("step");
+  } else if (kind == "negative") {
+    const std::string s = step_of();
+    auto it = d.negativity.find(s);
+    if (it == d.negativity.end()) throw SpecError(c.where("step"), "no lyapunov step named '" + s + "'");
+    o.verdict = it->second.holds() ? Verdict::Agrees : Verdict::DoesNotFollow;
+    o.note = it->second.detail;
+    o.derived_tex = "\\dot V = " + emit::to_latex(d.quantity(s + ".V_dot"), th.notation.order, 120);
+  } else if (kind == "converges") {
+    const std::string s = step_of();
+    auto it = d.zero_dynamics.find(s);
+    if (it == d.zero_dynamics.end()) throw SpecError(c.where("step"), "no zero_dynamics step named '" + s + "'");
+    o.verdict = it->second.hurwitz ? Verdict::Agrees : Verdict::DoesNotFollow;
+    o.note = "zero dynamics: " + it->second.summary();
+  } else if (kind == "stable") {
+    const std::string which = c.string("law"), model = c.string("model");
+    const LawCheck* found = nullptr;
+    for (const auto& lc : checks)
+      if (lc.law == which && lc.model == model) found = &lc;
+    if (!found) throw SpecError(c.where("law"), "no " + which + " law on model '" + model + "'");
+    o.verdict = found->holds ? Verdict::Agrees : Verdict::DoesNotFollow;
+    o.note = found->detail;
+  } else {
+    throw SpecError(c.where("kind"), "unknown claim kind '" + kind +
+                                         "' (known: expression, equation, realizable, negative, converges, stable)");
+  }
+  return o;
+}
+
+// --- the law as the thesis prints it -----------------------------------------------------------
+
+void read_printed_choices(TomlTable& tl, Thesis& th) {
+  auto def = tl.optional_table("define");
+  if (!def) return;
+  for (const auto& k : def->keys_in_file_order()) {
+    if (!th.scope->contains(k) || !GiNaC::is_a<GiNaC::symbol>(th.scope->lookup(k)))
+      throw SpecError(def->where(k), "'" + k + "' is not a declared thesis symbol");
+    const SourcedText text = def->text(k);
+    th.printed[th.scope->lookup(k)] = parse_expression(text.text, *th.scope, text.where);
+  }
+  def->finish();
+}
+
+// Fails unless `e` is a function of `allowed` symbols and parameters only.
+void require_only(const ex& e, const std::vector<ex>& allowed, const GiNaC::exmap& params, const Location& where,
+                  const std::string& what) {
+  for (const auto& [name, s] : symbols_in(e)) {
+    bool ok = params.count(s) > 0;
+    for (const auto& a : allowed) ok = ok || a.is_equal(s);
+    if (!ok) throw SpecError(where, what + " still depends on '" + name + "' (give its meaning)");
+  }
+}
+
+Law printed_on_design(const Derivation& d, const Thesis& th, TomlTable& t, const Law& base) {
+  Law law = base;
+  law.plant = d.design_model;
+  for (const auto& u : d.design_inputs) {
+    const SourcedText text = t.text(name_of(u));
+    const ex e = th.notation.resolve_with(parse_expression(text.text, *th.scope, text.where), th.printed);
+    const ex out = substitute(e, d.to_design);
+    require_only(out, d.design_model->state_ex(), d.param_values, text.where, "the printed law");
+    law.output.push_back(out);
+  }
+  t.finish();
+  for (const auto& m : d.monitors) law.monitors.push_back({m.name, substitute(m.value, d.to_design)});
+  attach_design_maps(d, law);
+  return law;
+}
+
+Law printed_on_plant(const Derivation& d, const Thesis& th, TomlTable& t, const Law& base, const Plant& plant,
+                     const Law* printed_design) {
+  Law law = base;
+  law.plant = &plant;
+  GiNaC::exmap rules = th.printed;
+  if (printed_design)
+    for (size_t i = 0; i < d.design_inputs.size(); ++i)
+      rules[d.design_inputs[i]] = substitute(printed_design->output[i], [&] {
+        GiNaC::exmap back;  // design-model symbols -> the working states they came from
+        for (const auto& [w, m] : d.to_design) back[m] = w;
+        return back;
+      }());
+  if (auto st = t.optional_table("states")) {
+    for (const auto& k : st->keys_in_file_order()) {
+      const SourcedText text = st->text(k);
+      rules[th.scope->lookup(k)] = parse_expression(text.text, *th.scope, text.where);
+    }
+    st->finish();
+  }
+  std::vector<ex> allowed = plant.state_ex();
+  if (t.has("ctrl_states")) {
+    for (const auto& n : t.strings("ctrl_states")) {
+      const ex s = th.scope->contains(n) ? th.scope->lookup(n) : ex(declare_symbol(*th.scope, n, t.where("ctrl_states")));
+      law.ctrl_state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(s));
+      law.ctrl_init.push_back(0);
+      allowed.push_back(s);
+    }
+  } else {
+    t.accept("ctrl_states");
+  }
+  TomlTable inputs = t.table("inputs");
+  for (const auto& u : plant.input) {
+    const SourcedText text = inputs.text(u.get_name());
+    const ex e = th.notation.resolve_with(parse_expression(text.text, *th.scope, text.where), rules);
+    require_only(e, allowed, d.param_values, text.where, "the printed law");
+    law.output.push_back(e);
+  }
+  inputs.finish();
+  if (!law.ctrl_state.empty()) {
+    TomlTable rhs = t.table("ctrl_rhs");
+    for (const auto& c : law.ctrl_state) {
+      const SourcedText text = rhs.text(c.get_name());
+      const ex e = th.notation.resolve_with(parse_expression(text.text, *th.scope, text.where), rules);
+      require_only(e, allowed, d.param_values, text.where, "the printed controller dynamics");
+      law.ctrl_rhs.push_back(e);
+    }
+    rhs.finish();
+  } else {
+    t.accept("ctrl_rhs");
+  }
+  t.finish();
+  return law;
+}
+
+std::vector<std::string> definition_lines(const Derivation& d, const std::string& how) {
+  std::vector<std::string> out{how};
+  for (const auto& s : d.steps) out.push_back("  step " + s.name + " (" + s.kind + "): " + s.title);
+  for (const auto& a : d.ws.assumptions) out.push_back("  ASSUMES (not realizable on the plant): " + a);
+  return out;
 }
 
 }  // namespace
@@ -103,34 +492,137 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
   TomlTable root(doc, path, "");
 
   TomlTable head = root.table("law");
-  Law law;
-  law.name = head.string("name");
+  Law base;
+  base.name = head.string("name");
   {
     std::string why;
-    if (!is_valid_symbol_name(law.name, &why)) throw SpecError(head.where("name"), "not a valid law name: " + why);
+    if (!is_valid_symbol_name(base.name, &why)) throw SpecError(head.where("name"), "not a valid law name: " + why);
   }
-  law.title = head.optional_string("title").value_or(law.name);
-  law.source = label;
-  const std::string design = head.string("design");
+  base.title = head.optional_string("title").value_or(base.name);
+  base.source = label;
+  const bool emits = head.boolean("emit", true);  // false: a comparison only (the thesis' model)
   head.finish();
 
-  TomlTable model = root.table("design_model");
-  Plant& plant = design_model(project, model);
-  law.plant = &plant;
-  for (const auto& other : project.laws)
-    if (other.plant == &plant && other.name == law.name)
-      throw SpecError(root.where("law"), "a law named '" + law.qualified_name() + "' exists already");
-
-  project.scopes.emplace_back(project.plant_scopes.at(plant.name));
+  TomlTable model = root.table("model");
+  const Plant& start = start_model(project, model);
+  project.scopes.emplace_back(project.plant_scopes.at(start.name));
   Scope& scope = project.scopes.back();
 
-  if (design == "backstepping") {
-    TomlTable section = root.table("backstepping");
-    build_backstepping(project, std::move(law), section, scope, overrides);
+  Derivation d;
+  d.ws = working_system_of(start);
+  for (const auto& p : start.params) d.param_values[p.symbol] = exact_value(p.value);
+  if (auto params = root.optional_table("parameters")) {
+    d.params = read_parameters(*params, scope, overrides);
+    params->finish();
+  }
+  for (const auto& p : d.params) {
+    if (start.find_param(p.name)) throw SpecError(p.where, "'" + p.name + "' is a parameter of the plant already");
+    d.param_values[p.symbol] = exact_value(p.value);
+  }
+
+  StepContext ctx{project, d, scope, overrides};
+  if (auto latex = root.optional_table("latex")) {
+    for (const auto& k : latex->keys_in_file_order()) ctx.latex[k] = latex->string(k);
+    latex->finish();
+  }
+  for (auto& step : root.tables("step")) run_step(ctx, step);
+  for (const auto& inc : ctx.included) {
+    register_source(project, inc);
+    base.also_from.push_back(source_label(project.spec_path, inc));
+  }
+  if (emits && !d.ws.inputs.empty()) {
+    std::string names;
+    for (const auto& u : d.ws.inputs) names += (names.empty() ? "" : ", ") + name_of(u);
+    throw SpecError(root.where("step"), "the derivation leaves inputs free: " + names);
+  }
+  base.params = d.params;
+
+  const bool compare = root.has("thesis_law");
+  DesignRecord record;
+  record.source = label;
+  record.assumptions = d.ws.assumptions;
+
+  std::vector<Law> laws;
+  std::vector<std::string> which;
+  if (emits) {
+    Law l = derived_on_start(d, base, start);
+    l.name = base.name + (compare ? "_derived" : "");
+    l.title = base.title + (compare ? " — as derived by lawgen" : "");
+    l.definition = definition_lines(d, "Derived by lawgen from " + label + " on " + start.name + ":");
+    laws.push_back(std::move(l));
+    which.push_back("derived");
+  }
+  if (emits && d.design_model) {
+    Law l = derived_on_design(d, base);
+    l.name = base.name + (compare ? "_derived" : "");
+    l.title = base.title + (compare ? " — as derived by lawgen" : "") + ", on the design model";
+    l.definition = definition_lines(d, "Derived by lawgen from " + label + " on the design model " + d.design_model->name + ":");
+    laws.push_back(std::move(l));
+    which.push_back("derived");
+  }
+
+  std::optional<Thesis> thesis;
+  if (auto t = root.optional_table("thesis")) {
+    thesis = read_thesis(project, *t, scope, d);
+    finish_order(*thesis, d);
+    record.section = thesis->section;
+    record.title = thesis->title;
+    record.summary = thesis->summary;
   } else {
-    throw SpecError(head.where("design"), "unknown design '" + design + "' (known: backstepping)");
+    record.title = base.title;
+  }
+
+  if (compare) {
+    if (!thesis) throw SpecError(root.where("thesis_law"), "[thesis_law] needs a [thesis] section");
+    TomlTable tl = root.table("thesis_law");
+    const std::string title = tl.optional_string("title").value_or(base.title + " — as printed in the thesis");
+    read_printed_choices(tl, *thesis);
+    std::optional<Law> on_design;
+    if (auto dm = tl.optional_table("design_model")) {
+      if (!d.design_model) throw SpecError(tl.where("design_model"), "the recipe declares no design model");
+      on_design = printed_on_design(d, *thesis, *dm, base);
+      on_design->name = base.name + "_printed";
+      on_design->title = title + ", on the design model";
+      on_design->definition = {"The law as the thesis prints it (" + label + "), on the design model " +
+                               d.design_model->name + "."};
+    }
+    if (auto pl = tl.optional_table("plant")) {
+      Law l = printed_on_plant(d, *thesis, *pl, base, start, on_design ? &*on_design : nullptr);
+      l.name = base.name + "_printed";
+      l.title = title;
+      l.definition = {"The law as the thesis prints it (" + label + "), on " + start.name + "."};
+      laws.push_back(std::move(l));
+      which.push_back("thesis");
+    }
+    if (on_design) {
+      laws.push_back(std::move(*on_design));
+      which.push_back("thesis");
+    }
+    tl.finish();
+  }
+
+  for (size_t i = 0; i < laws.size(); ++i) {
+    GiNaC::exmap values = d.param_values;
+    record.law_checks.push_back(linear_check(laws[i], which[i], values));
+    record.laws.push_back(laws[i].qualified_name());
+  }
+
+  if (thesis) {
+    if (root.has("claim"))
+      for (auto& c : root.tables("claim")) {
+        record.claims.push_back(check_claim(c, *thesis, d, record.law_checks));
+        c.finish();
+      }
+    else
+      root.accept("claim");
+  } else if (root.has("claim")) {
+    throw SpecError(root.where("claim"), "claims need a [thesis] section");
   }
   root.finish();
+
+  record.steps = d.steps;
+  for (auto& l : laws) add_law(project, std::move(l));
+  project.designs.push_back(std::move(record));
 }
 
 }  // namespace lawgen

@@ -1,9 +1,19 @@
-// A recipe: one control design as data. It names the model the design works on, the design
-// method and its settings; lawgen derives the law, checks it, and adds it to the project.
+// A recipe: one control design as data (see examples/pvtol/recipes/). lawgen runs its derivation,
+// checks every step, compares the thesis' displayed equations with what it derives, and adds the
+// resulting laws to the project.
 //
-//   [law]           name, title, design = "backstepping"
-//   [design_model]  kind = "integrator_chain", name, order, state_prefix, input
-//   [backstepping]  gains = [c1, ..., cn]  (runtime parameters c1..cn with these defaults)
+//   [law]          name, title; optional [thesis] makes it a comparison with the thesis
+//   [model]        the model the derivation starts from: plant = "<spec's plant>", or
+//                  kind = "integrator_chain", name, order, state_prefix, input
+//   [parameters]   the recipe's own parameters (gains), as in a plant spec
+//   [[step]]       the derivation, in order (laws/recipe_steps.hpp); the last steps choose every input
+//   [thesis]       section, title, summary, symbols, [thesis.meaning], [thesis.bind], [thesis.display]
+//   [[claim]]      eq, what, quantity, thesis, free, kind (laws/recipe.cpp)
+//   [thesis_law]   the law exactly as the thesis prints it: [define], [design_model], [plant]
+//
+// Laws: "<model>.<name>" for a recipe without [thesis_law]; with one, "<name>_derived" (what the
+// derivation gives) and "<name>_printed" (the thesis as printed), each on the model the recipe
+// starts from and on its design model if it declares one.
 #pragma once
 
 #include <string>

@@ -50,8 +50,16 @@ std::vector<std::string> Project::parameter_names() const {
   return out;
 }
 
+void register_source(Project& project, const std::string& path) {
+  const std::string label = source_label(project.spec_path, path);
+  for (const auto& s : project.sources)
+    if (s.label == label) return;
+  project.sources.push_back({path, label, fingerprint_file(path)});
+}
+
 std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides) {
   auto project = std::make_unique<Project>();
+  project->spec_path = spec_path;
   project->label = source_label(spec_path, spec_path);
   project->sources.push_back({spec_path, project->label, fingerprint_file(spec_path)});
 
@@ -75,7 +83,7 @@ std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides ov
     const std::string path = (folder / r).string();
     if (!fs::is_regular_file(path)) throw SpecError(recipes_where, "recipe file '" + path + "' does not exist");
     const std::string label = source_label(spec_path, path);
-    project->sources.push_back({path, label, fingerprint_file(path)});
+    register_source(*project, path);
     load_recipe(*project, path, label, overrides);
   }
   overrides.finish(project->parameter_names());

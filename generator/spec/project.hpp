@@ -19,6 +19,7 @@
 
 #include "laws/law.hpp"
 #include "model/plant.hpp"
+#include "report/design_record.hpp"
 #include "spec/overrides.hpp"
 #include "symbolic/parse.hpp"
 
@@ -31,6 +32,7 @@ struct SourceFile {
 };
 
 struct Project {
+  std::string spec_path;    // as opened
   std::string label;        // of the spec file
   std::string fingerprint;  // of the spec and every recipe, in order
   std::vector<SourceFile> sources;
@@ -39,6 +41,7 @@ struct Project {
   std::deque<Plant> plants;  // the spec's plant first
   std::deque<Law> laws;
   std::map<std::string, Scope*> plant_scopes;  // where each plant's symbols are declared
+  std::vector<DesignRecord> designs;           // one per recipe with a derivation record
 
   Scope& root() { return scopes.front(); }
   Plant* find_plant(const std::string& name);
@@ -49,6 +52,9 @@ struct Project {
 // Loads and derives everything; throws SpecError for bad input, DerivationError when an identity
 // the generator relies on fails.
 std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides);
+
+// Adds a file a recipe read (an included step list) to the project's sources, once.
+void register_source(Project& project, const std::string& path);
 
 // Label of `path` relative to the folder holding the spec: "<folder name>/<relative path>".
 std::string source_label(const std::string& spec_path, const std::string& path);

@@ -48,6 +48,11 @@ toml::table TomlTable::parse_file(const std::string& file) {
 
 bool TomlTable::has(const std::string& key) const { return table_->contains(key); }
 
+bool TomlTable::table_node_is_string(const std::string& key) const {
+  const toml::node* n = table_->get(key);
+  return n && n->is_string();
+}
+
 bool TomlTable::table_node_is_table(const std::string& key) const {
   const toml::node* n = table_->get(key);
   return n && n->is_table();

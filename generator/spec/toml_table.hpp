@@ -28,7 +28,8 @@ class TomlTable {
   static toml::table parse_file(const std::string& file);
 
   bool has(const std::string& key) const;
-  bool table_node_is_table(const std::string& key) const;  // the key holds a (sub)table
+  bool table_node_is_table(const std::string& key) const;   // the key holds a (sub)table
+  bool table_node_is_string(const std::string& key) const;  // the key holds a string
   std::string string(const std::string& key);
   std::optional<std::string> optional_string(const std::string& key);
   SourcedText text(const std::string& key);  // a string with its location

@@ -63,7 +63,8 @@ void ensure_functions_registered() {}
 
 ex simplify_sign_products(const ex& e) {
   const GiNaC::ex w = GiNaC::wild(0);
-  return e.subs(sign(w) * w == GiNaC::abs(w), GiNaC::subs_options::algebraic);
+  return e.subs(GiNaC::lst{sign(w) * w == GiNaC::abs(w), GiNaC::abs(w) * sign(w) == w},
+                GiNaC::subs_options::algebraic);
 }
 
 }  // namespace lawgen

@@ -18,7 +18,8 @@ DECLARE_FUNCTION_1P(sat)
 // to be linked, so that GiNaC's parser knows `sign` and `sat` before any spec is read.
 void ensure_functions_registered();
 
-// Rewrites sign(e)*e into |e|, the identity a sliding-mode V-dot needs: s*(-k*sign(s)) = -k*|s|.
+// Rewrites sign(e)*e into |e| and |e|*sign(e) into e, the identities a sliding-mode V-dot needs:
+// s*(-k*sign(s)) = -k*|s|.
 GiNaC::ex simplify_sign_products(const GiNaC::ex& e);
 
 }  // namespace lawgen

@@ -9,6 +9,8 @@ add_executable(generator_tests
   test_backstepping.cpp
   test_generated_numeric.cpp
   test_cli.cpp
+  test_thesis_errata.cpp
+  test_design_checks.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
 target_include_directories(generator_tests PRIVATE ${LAWGEN_GENERATED_DIR})

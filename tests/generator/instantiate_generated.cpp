@@ -16,5 +16,12 @@
   template void lawgen_generated::ns::monitors<LAWGEN_TEST_SCALAR>(                             \
       const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, LAWGEN_TEST_SCALAR*);
 
+#define LAWGEN_INSTANTIATE_MAPS(ns)                                                               \
+  template void lawgen_generated::ns::design_state_from_plant<LAWGEN_TEST_SCALAR>(                \
+      const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, LAWGEN_TEST_SCALAR*);                  \
+  template void lawgen_generated::ns::plant_state_from_design<LAWGEN_TEST_SCALAR>(                \
+      const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, LAWGEN_TEST_SCALAR*);
+
 LAWGEN_GENERATED_PLANTS(LAWGEN_INSTANTIATE_PLANT)
 LAWGEN_GENERATED_LAWS(LAWGEN_INSTANTIATE_LAW)
+LAWGEN_GENERATED_DESIGN_MAPS(LAWGEN_INSTANTIATE_MAPS)

@@ -145,5 +145,36 @@ TEST(GeneratedNumeric, LawsMatchGinac) {
   }
 }
 
+TEST(GeneratedNumeric, DesignMapsMatchGinacAndInvertEachOther) {
+  auto proj = project();
+  Sampler s(3);
+  ASSERT_GT(lawgen_generated::kNumDesignMaps, 0);
+  for (int k = 0; k < lawgen_generated::kNumDesignMaps; ++k) {
+    const auto& info = *lawgen_generated::kDesignMaps[k];
+    const Law* law = nullptr;
+    for (const auto& l : proj->laws)
+      if (l.qualified_name() == info.law->name) law = &l;
+    ASSERT_NE(law, nullptr) << info.law->name;
+    ASSERT_NE(law->true_plant, nullptr);
+    const Plant& plant = *law->true_plant;
+    double worst = 0, roundtrip = 0;
+    for (int n = 0; n < kPoints; ++n) {
+      std::vector<double> x, prm;
+      GiNaC::exmap at;
+      for (const auto& sym : plant.state) at[sym] = exact(x.emplace_back(s.state()));
+      for (const auto& p : plant.params) at[p.symbol] = exact(prm.emplace_back(s.param(p)));
+      std::vector<double> z(law->plant->state.size()), back(x.size());
+      info.design_from_plant(x.data(), prm.data(), z.data());
+      info.plant_from_design(z.data(), prm.data(), back.data());
+      for (size_t i = 0; i < z.size(); ++i) worst = std::max(worst, error_of(z[i], evaluate_float(law->design_from_plant[i], at)));
+      for (size_t i = 0; i < x.size(); ++i) roundtrip = std::max(roundtrip, std::fabs(back[i] - x[i]) / std::max(std::fabs(x[i]), 1.0));
+    }
+    EXPECT_LE(worst, kDoubleBound) << info.law->name;
+    EXPECT_LE(roundtrip, kDoubleBound) << info.law->name << ": plant -> design -> plant is not the identity";
+    std::printf("[ numeric  ] map   %-24s worst error %.2e, round trip %.2e over %d points\n", info.law->name, worst,
+                roundtrip, kPoints);
+  }
+}
+
 }  // namespace
 }  // namespace lawgen

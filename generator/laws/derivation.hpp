@@ -1,0 +1,61 @@
+// One recipe's derivation in progress: the working system, the ledger of named derived
+// quantities that the thesis' claims are compared with, a record of every step for the report,
+// and the design model, if the recipe declares one.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "check/claims.hpp"
+#include "check/definiteness.hpp"
+#include "check/hurwitz.hpp"
+#include "laws/law.hpp"
+#include "laws/realize.hpp"
+#include "transforms/working_system.hpp"
+
+namespace lawgen {
+
+// What a step did, for the report: displayed equations (LaTeX, one per line) and sentences.
+struct StepRecord {
+  std::string name, kind, title;
+  std::vector<std::string> math;
+  std::vector<std::string> notes;
+};
+
+// A structural verdict on a whole law: closed-loop stability of its linearization, zero dynamics.
+struct LawCheck {
+  std::string law;    // "thesis" or "derived"
+  std::string model;  // plant or design model name
+  std::string what;
+  bool holds = false;
+  std::string detail;
+};
+
+struct Derivation {
+  WorkingSystem ws;
+  std::map<std::string, GiNaC::ex> ledger;  // "bs.alpha3" -> expression in working states
+  std::map<std::string, Realization> realizations;
+  std::map<std::string, NegativityResult> negativity;  // lyapunov steps
+  std::map<std::string, HurwitzResult> zero_dynamics;  // zero_dynamics steps
+  std::vector<StepRecord> steps;
+
+  // The design model the recipe declares (a snapshot of the working system) and the map from the
+  // working states at that point to the model's own symbols.
+  const Plant* design_model = nullptr;
+  GiNaC::exmap to_design;
+  std::vector<GiNaC::ex> design_inputs;  // the working inputs at the snapshot
+  WorkingSystem at_snapshot;             // the working system when the snapshot was taken
+
+  std::vector<NamedExpr> monitors;       // in working states
+  std::vector<Parameter> params;         // the recipe's own (gains)
+  GiNaC::exmap param_values;             // every parameter symbol -> default (plant's and recipe's)
+
+  void record(const std::string& key, const GiNaC::ex& value) { ledger[key] = value; }
+  const GiNaC::ex& quantity(const std::string& key) const;  // throws std::out_of_range listing near keys
+};
+
+}  // namespace lawgen

@@ -1,0 +1,49 @@
+// The steps a recipe's derivation is made of, one function per kind. Each reads its TOML table,
+// calls the generic builder (transforms/, laws/, check/), updates the working system, records
+// named quantities in the ledger for the thesis' claims, and writes a StepRecord for the report.
+//
+//   coordinates     states, [define] z = phi(x), [inverse] x = psi(z)       -> <name>.define.z, .rhs.z, .origin.z
+//   inputs          new = [w...], [define] u = a(x) + B(x) w                -> <name>.rhs.<state>
+//   extend          input, derivatives = [...], new_input                   (dynamic extension)
+//   realize         equations = ["x2' = y1", ...], unknowns, virtual, on_failure = "report"|"assume"
+//                                                                           -> <name>.solution.<w>, .residual.<i>,
+//                                                                              .achieved.<i>, .input.<plant input>
+//   surface         chain, lambda                                            -> <name>.s, .s_dot
+//   sliding_mode    chain, lambda, input, reaching = "sign"|"boundary_layer"|"super_twisting", gains
+//                                                                           -> also .target, .solution, .reaching
+//   backstepping    chain, input, gains                                      -> <name>.alpha<k>, .e<k>_dot(_open),
+//                                                                              .V<k>_dot(_open), .u
+//   design_model    model = "<name>", model_title: the working system from here on is that design model
+//   define          symbols = [free...], [define] name = expression (usable by later steps)
+//   controller_state states, [rhs]: law states with their dynamics (adaptive estimates)
+//   lyapunov        V: V' along the current closed loop and whether it is negative -> <name>.V_dot
+//   zero_dynamics   held = [...]: what remains with those states at 0, and its stability
+//   include         file = "...": the [[step]]s of another file, in place
+//   lagrangian      records the plant's Euler–Lagrange derivation (for claims about a model)
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "laws/derivation.hpp"
+#include "spec/overrides.hpp"
+#include "spec/project.hpp"
+#include "spec/toml_table.hpp"
+
+namespace lawgen {
+
+struct StepContext {
+  Project& project;
+  Derivation& d;
+  Scope& scope;  // the recipe's: steps declare their symbols here
+  Overrides& overrides;
+  std::vector<std::string> included = {};  // files read by include steps
+  std::map<std::string, std::string> latex = {};  // the recipe's [latex]: spellings of its symbols
+};
+
+void run_step(StepContext& c, TomlTable& step);
+
+// Parses an expression of a step: recipe scope, with inputs already chosen replaced by their values.
+GiNaC::ex step_expression(StepContext& c, const SourcedText& text);
+
+}  // namespace lawgen

@@ -1,0 +1,156 @@
+#include "report/derivation_report.hpp"
+
+#include <map>
+#include <set>
+
+namespace lawgen::report {
+
+namespace {
+
+// Markdown tables split cells at '|': write LaTeX bars as \vert there.
+std::string cell(const std::string& tex) {
+  std::string out;
+  for (size_t i = 0; i < tex.size(); ++i) {
+    if (tex.compare(i, 6, "\\left|") == 0) {
+      out += "\\left\\vert ";
+      i += 5;
+    } else if (tex.compare(i, 7, "\\right|") == 0) {
+      out += "\\right\\vert ";
+      i += 6;
+    } else if (tex[i] == '|') {
+      out += "\\vert ";
+    } else {
+      out += tex[i];
+    }
+  }
+  return out;
+}
+
+std::string math(const std::string& tex) { return tex.empty() ? "" : "$" + cell(tex) + "$"; }
+std::string text(const std::string& s) { return cell(s); }
+
+std::string eq_label(const std::string& eq) {
+  return (!eq.empty() && (std::isdigit(static_cast<unsigned char>(eq[0])))) ? "(" + eq + ")" : eq;
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep, const std::string& last) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i == 0 ? "" : (i + 1 == v.size() ? last : sep)) + v[i];
+  return s;
+}
+
+std::string design_name(const DesignRecord& d) { return (d.section.empty() ? "" : "§" + d.section + " ") + d.title; }
+
+std::vector<std::string> unique_eqs(const DesignRecord& d, Verdict v, bool only_final = false) {
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (const auto& c : d.claims)
+    if (c.verdict == v && (!only_final || c.final_law) && c.kind != "stable" && seen.insert(c.eq).second)
+      out.push_back(eq_label(c.eq));
+  return out;
+}
+
+std::string verdict_sentence(const DesignRecord& d) {
+  std::vector<std::string> parts;
+  bool has_final = false;
+  for (const auto& c : d.claims) has_final = has_final || c.final_law;
+  const auto wrong_final = unique_eqs(d, Verdict::Differs, true);
+  if (has_final)
+    parts.push_back(wrong_final.empty() ? "its final control law, as printed, agrees with the derivation"
+                                        : "its final control law, as printed, is wrong (" + join(wrong_final, ", ", " and ") +
+                                              " differs from the derivation)");
+  const auto differs = unique_eqs(d, Verdict::Differs);
+  if (!differs.empty())
+    parts.push_back(std::to_string(differs.size()) + " displayed equation(s) differ from the derivation (" +
+                    join(differs, ", ", " and ") + ")");
+  const auto unreal = unique_eqs(d, Verdict::NotRealizable);
+  if (!unreal.empty())
+    parts.push_back("it rests on " + std::string(unreal.size() == 1 ? "a step" : "steps") + " that cannot be realized (" +
+                    join(unreal, ", ", " and ") + ")");
+  const auto dnf = unique_eqs(d, Verdict::DoesNotFollow);
+  if (!dnf.empty()) parts.push_back("stability claims that do not follow: " + join(dnf, ", ", " and "));
+  for (const auto& c : d.claims)
+    if (c.kind == "stable")
+      parts.push_back(std::string("the ") + (c.law == "thesis" ? "printed" : "derived") + " law " +
+                      (c.verdict == Verdict::Agrees ? "stabilizes " : "does not stabilize ") + c.model +
+                      " (linearization at the origin)");
+  if (parts.empty()) parts.push_back("every displayed equation agrees with the derivation");
+  return design_name(d) + ": " + join(parts, "; ", "; ") + ".";
+}
+
+}  // namespace
+
+std::vector<std::string> design_verdicts(const Project& project) {
+  std::vector<std::string> out;
+  for (const auto& d : project.designs)
+    if (!d.claims.empty()) out.push_back(verdict_sentence(d));
+  return out;
+}
+
+std::string derivation_report(const Project& project, const emit::TemplateSet& templates, const std::string& version) {
+  mstch::array summary, errata, designs;
+  for (const auto& s : design_verdicts(project)) summary.push_back(s);
+
+  std::map<Verdict, int> totals;
+  for (const auto& d : project.designs) {
+    for (const auto& c : d.claims) {
+      ++totals[c.verdict];
+      if (c.verdict == Verdict::Agrees) continue;
+      errata.push_back(mstch::map{{"design", design_name(d)},
+                                  {"eq", eq_label(c.eq)},
+                                  {"what", text(c.what)},
+                                  {"thesis", math(c.thesis_tex)},
+                                  {"correct", math(c.derived_tex)},
+                                  {"verdict", verdict_name(c.verdict)}});
+    }
+
+    mstch::array steps, claims, checks, assumptions, laws;
+    for (const auto& s : d.steps) {
+      mstch::array lines, notes;
+      for (const auto& m : s.math) lines.push_back(m);
+      for (const auto& n : s.notes) notes.push_back(n);
+      steps.push_back(mstch::map{{"title", s.title}, {"name", s.name}, {"kind", s.kind}, {"math", lines}, {"notes", notes}});
+    }
+    for (const auto& c : d.claims)
+      claims.push_back(mstch::map{{"eq", eq_label(c.eq)},
+                                  {"what", text(c.what)},
+                                  {"thesis", math(c.thesis_tex)},
+                                  {"derived", c.verdict == Verdict::Agrees && c.kind == "expression" ? std::string("same")
+                                                                                                     : math(c.derived_tex)},
+                                  {"difference", math(c.difference_tex)},
+                                  {"verdict", verdict_name(c.verdict)},
+                                  {"note", text(c.note)}});
+    for (const auto& lc : d.law_checks)
+      checks.push_back(mstch::map{{"law", lc.law == "thesis" ? std::string("as printed") : std::string("as derived")},
+                                  {"model", lc.model},
+                                  {"result", std::string(lc.holds ? "holds" : "fails")},
+                                  {"detail", text(lc.detail)}});
+    for (const auto& a : d.assumptions) assumptions.push_back(a);
+    for (const auto& l : d.laws) laws.push_back(l);
+    designs.push_back(mstch::map{{"name", design_name(d)},
+                                 {"source", d.source},
+                                 {"summary", d.summary},
+                                 {"has_claims", !d.claims.empty()},
+                                 {"steps", steps},
+                                 {"claims", claims},
+                                 {"checks", checks},
+                                 {"has_checks", !d.law_checks.empty()},
+                                 {"assumptions", assumptions},
+                                 {"has_assumptions", !d.assumptions.empty()},
+                                 {"laws", laws},
+                                 {"has_laws", !d.laws.empty()}});
+  }
+  mstch::map ctx{{"version", version},
+                 {"spec", project.label},
+                 {"spec_hash", project.fingerprint},
+                 {"summary", summary},
+                 {"errata", errata},
+                 {"designs", designs},
+                 {"agrees", std::to_string(totals[Verdict::Agrees])},
+                 {"differs", std::to_string(totals[Verdict::Differs])},
+                 {"not_realizable", std::to_string(totals[Verdict::NotRealizable])},
+                 {"does_not_follow", std::to_string(totals[Verdict::DoesNotFollow])}};
+  return templates.render("report.md.mustache", ctx);
+}
+
+}  // namespace lawgen::report

@@ -1,0 +1,155 @@
+// The generic design machinery on small cases with known answers: realizability by rank, Hurwitz
+// surfaces for n in {1, 2, 3, 6, 10, 20}, reaching conditions, Routh–Hurwitz, the sign of V',
+// zero dynamics and coordinate changes.
+#include <gtest/gtest.h>
+
+#include "check/definiteness.hpp"
+#include "check/hurwitz.hpp"
+#include "check/identity.hpp"
+#include "check/zero_dynamics.hpp"
+#include "laws/realize.hpp"
+#include "laws/reaching_law.hpp"
+#include "laws/sliding_surface.hpp"
+#include "symbolic/functions.hpp"
+#include "transforms/coordinate_change.hpp"
+
+namespace lawgen {
+namespace {
+
+using GiNaC::ex;
+
+TEST(Realize, OneInputCannotSetTwoIndependentAccelerations) {
+  // The thesis' (3.26): x2' = -sin(th) u, y2' = cos(th) u - g asked to equal y1 and th.
+  GiNaC::realsymbol th("th"), u("u"), y1("y1"), g("g");
+  const Realization r = realize({{-GiNaC::sin(th) * u, y1, "x2' = y1"}, {GiNaC::cos(th) * u - g, th, "y2' = th"}}, {u});
+  EXPECT_FALSE(r.realizable);
+  EXPECT_EQ(r.rank_A, 1u);
+  EXPECT_EQ(r.rank_Ab, 2u);
+  ASSERT_EQ(r.solution.size(), 1u);
+  // Least squares: u = -sin(th) y1 + cos(th)(th + g), with a residual orthogonal to (-sin, cos).
+  EXPECT_TRUE(check_identity(r.solution[0], -GiNaC::sin(th) * y1 + GiNaC::cos(th) * (th + g)).holds) << r.solution[0];
+  EXPECT_TRUE(check_identity(-GiNaC::sin(th) * r.residual[0] + GiNaC::cos(th) * r.residual[1], 0).holds);
+}
+
+TEST(Realize, ConsistentEquationsAreRealizable) {
+  GiNaC::realsymbol u("u"), w("w"), x("x");
+  const Realization r = realize({{u + w, x, "a"}, {u - w, 2 * x, "b"}}, {u, w});
+  EXPECT_TRUE(r.realizable);
+  EXPECT_TRUE(r.unique);
+  EXPECT_TRUE(check_identity(r.solution[0], 3 * x / 2).holds);
+  EXPECT_TRUE(check_identity(r.solution[1], -x / 2).holds);
+}
+
+TEST(Realize, AnInputTheDynamicsNeverSeeAddsNoRank) {
+  // Theorem 1's omega: both surfaces' derivatives contain v'' with coefficient 1 and no omega.
+  GiNaC::realsymbol vdd("vdd"), om("om"), a("a"), b("b");
+  const Realization r = realize({{a + vdd, 0, "s1'"}, {b + vdd, 0, "s2'"}}, {vdd, om});
+  EXPECT_FALSE(r.realizable);
+  EXPECT_EQ(r.rank_A, 1u);
+}
+
+TEST(Realize, NonAffineEquationIsRejected) {
+  GiNaC::realsymbol u("u");
+  EXPECT_THROW(realize({{u * u, 1, "u^2 = 1"}}, {u}), std::invalid_argument);
+}
+
+class SurfaceOrder : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(SurfaceOrder, CoefficientsAreTheBinomialsOfPPlusLambda) {
+  const size_t n = GetParam();
+  const GiNaC::realsymbol lambda("lambda"), p("p");
+  const std::vector<ex> c = hurwitz_surface_coefficients(n, lambda);
+  ASSERT_EQ(c.size(), n);
+  ex poly = 0;  // sum c_k p^k must be (p + lambda)^(n-1)
+  for (size_t k = 0; k < n; ++k) poly += c[k] * GiNaC::pow(p, static_cast<long>(k));
+  EXPECT_TRUE((poly - GiNaC::pow(p + lambda, static_cast<long>(n - 1))).expand().is_zero());
+  // ... whose roots are all -lambda: Hurwitz for lambda = 1/2.
+  std::vector<GiNaC::numeric> monic;
+  const ex at = poly.subs(lambda == GiNaC::numeric(1, 2)).expand();
+  for (long k = static_cast<long>(n) - 1; k >= 0; --k) monic.push_back(GiNaC::ex_to<GiNaC::numeric>(at.coeff(p, k)));
+  EXPECT_TRUE(routh_hurwitz(monic).hurwitz);
+}
+
+TEST_P(SurfaceOrder, SurfaceOnAChainAndTheSignReachingCondition) {
+  const size_t n = GetParam();
+  std::vector<ex> z;
+  for (size_t i = 0; i < n; ++i) z.push_back(GiNaC::realsymbol("z" + std::to_string(i + 1)));
+  GiNaC::realsymbol u("u"), lambda("lambda"), k("k"), q("q");
+  WorkingSystem w;
+  w.states = z;
+  for (size_t i = 0; i + 1 < n; ++i) w.rhs.push_back(z[i + 1]);
+  w.rhs.push_back(u);
+  w.inputs = {u};
+  const SlidingSurface s = hurwitz_surface(w, z, lambda);
+  // s' = sum c_k z_{k+1}' contains u with coefficient 1 (the last coefficient).
+  EXPECT_TRUE(check_identity(s.s_dot.diff(u), 1).holds);
+  const ReachingLaw r = make_reaching_law(ReachingKind::SignLinear, s.s, {k, q}, {{k, 2}, {q, 1}});
+  EXPECT_TRUE(r.condition_holds);
+  const ReachingLaw bad = make_reaching_law(ReachingKind::SignLinear, s.s, {k, q}, {{k, -1}, {q, 1}});
+  EXPECT_FALSE(bad.condition_holds);
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, SurfaceOrder, ::testing::Values(1u, 2u, 3u, 6u, 10u, 20u),
+                         [](const ::testing::TestParamInfo<size_t>& i) { return "n" + std::to_string(i.param); });
+
+TEST(SlidingSurface, RejectsAStateThatIsNoChain) {
+  GiNaC::realsymbol z1("z1"), z2("z2"), u("u");
+  WorkingSystem w;
+  w.states = {z1, z2};
+  w.rhs = {2 * z2, u};  // z1' = 2 z2, not z2
+  EXPECT_THROW(hurwitz_surface(w, {z1, z2}, 1), std::invalid_argument);
+}
+
+TEST(ReachingLaw, SuperTwistingNeedsPositiveGains) {
+  GiNaC::realsymbol s("s"), k1("k1"), k2("k2"), v("v");
+  EXPECT_TRUE(make_reaching_law(ReachingKind::SuperTwisting, s, {k1, k2}, {{k1, 3}, {k2, 2}}, v).condition_holds);
+  EXPECT_FALSE(make_reaching_law(ReachingKind::SuperTwisting, s, {k1, k2}, {{k1, 3}, {k2, -2}}, v).condition_holds);
+}
+
+TEST(RouthHurwitz, KnownPolynomials) {
+  using N = GiNaC::numeric;
+  EXPECT_TRUE(routh_hurwitz(std::vector<N>{1, 3, 3, 1}).hurwitz);  // (s + 1)^3
+  const HurwitzResult r = routh_hurwitz(std::vector<N>{1, 6, 22, 56, 123, 150, 325});  // thesis (3.72) on the chain
+  EXPECT_FALSE(r.hurwitz);
+  EXPECT_EQ(r.right_half_plane_roots, 2);
+  EXPECT_FALSE(routh_hurwitz(std::vector<N>{1, 0, 1}).hurwitz);  // s^2 + 1: on the axis
+  EXPECT_FALSE(routh_hurwitz(std::vector<N>{1, 0, -10}).hurwitz);  // ASMC's zero dynamics
+}
+
+TEST(Negativity, QuadraticFormsAndSlidingTerms) {
+  GiNaC::realsymbol a("a"), b("b"), s("s"), k("k");
+  EXPECT_EQ(check_negative(-a * a - b * b + a * b, {a, b}, {}).kind, NegativityResult::Kind::NegativeDefinite);
+  EXPECT_FALSE(check_negative(-a * a + 3 * a * b - b * b, {a, b}, {}).holds());
+  const NegativityResult smc = check_negative(s * (-k * sign(s) - k * s), {s}, {{k, 1}});
+  EXPECT_EQ(smc.kind, NegativityResult::Kind::NegativeSemidefinite) << smc.detail;
+  const NegativityResult refuted = check_negative(-a * a + a * b * b, {a, b}, {});
+  EXPECT_EQ(refuted.kind, NegativityResult::Kind::Refuted);
+  EXPECT_NE(refuted.detail.find("> 0 at"), std::string::npos);
+}
+
+TEST(ZeroDynamics, InvertedPendulumLeftOverIsUnstable) {
+  // z1' = z2, z2' = -z1 - z2 (held), z3' = z4, z4' = 10 sin(z3) + z1: with z1, z2 at 0 the rest
+  // is an inverted pendulum, roots +-sqrt(10).
+  GiNaC::realsymbol z1("z1"), z2("z2"), z3("z3"), z4("z4");
+  const ZeroDynamics zd = zero_dynamics({z1, z2, z3, z4}, {z2, -z1 - z2, z4, 10 * GiNaC::sin(z3) + z1}, {z1, z2}, {});
+  ASSERT_EQ(zd.states.size(), 2u);
+  EXPECT_FALSE(zd.stability.hurwitz);
+  EXPECT_EQ(zd.stability.right_half_plane_roots, 1);
+}
+
+TEST(CoordinateChange, DerivesDynamicsAndRejectsAWrongInverse) {
+  GiNaC::realsymbol x("x"), v("v"), th("th"), u("u"), eps("eps"), xb("xb");
+  WorkingSystem w;
+  w.states = {x, th};
+  w.rhs = {v, u};
+  w.inputs = {u, v};
+  CoordinateChange ok{{xb, th}, {x - eps * GiNaC::sin(th), th}, {{x, xb + eps * GiNaC::sin(th)}, {th, th}}};
+  WorkingSystem copy = w;
+  const CoordinateChangeResult r = change_coordinates(copy, ok);
+  EXPECT_TRUE(check_identity(r.derived_rhs[0], v - eps * GiNaC::cos(th) * u).holds) << r.derived_rhs[0];
+  CoordinateChange wrong{{xb, th}, {x - eps * GiNaC::sin(th), th}, {{x, xb - eps * GiNaC::sin(th)}, {th, th}}};
+  EXPECT_THROW(change_coordinates(w, wrong), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lawgen
