@@ -26,6 +26,7 @@ add_library(lawgen_core STATIC
   transforms/working_system.cpp
   transforms/coordinate_change.cpp
   transforms/input_transform.cpp
+  transforms/normal_form.cpp
   check/definiteness.cpp
   check/zero_dynamics.cpp
   check/claims.cpp

@@ -13,7 +13,7 @@ bool needs_single_token(const ExprGraph& g, int parent, int child) {
     const GiNaC::numeric n = GiNaC::abs(p.value);
     return n >= 2 && n <= 4;
   }
-  return p.kind == NodeKind::Call && p.function == "sign";
+  return p.kind == NodeKind::Call && (p.function == "sign" || p.function == "sign_nz");
 }
 
 bool trivial(const ExprGraph& g, int id) {

@@ -177,6 +177,10 @@ class Printer {
       const std::string& a = args[0];
       return {"(Scalar(" + a + " > Scalar(0)) - Scalar(" + a + " < Scalar(0)))", kAtom};
     }
+    if (n.function == "sign_nz") {
+      ops_ += 3;  // a comparison, a product and a subtraction
+      return {"(Scalar(2)*Scalar(" + args[0] + " >= Scalar(0)) - Scalar(1))", kAtom};
+    }
     if (n.function == "sat") {
       functions_.insert("fmin");
       functions_.insert("fmax");

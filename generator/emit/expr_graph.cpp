@@ -35,7 +35,7 @@ int kind_rank(NodeKind k) {
 
 const std::set<std::string>& functions() {
   static const std::set<std::string> names{"sin",  "cos",  "tan",  "exp",  "log",  "abs", "sign", "sat",
-                                           "atan", "atan2", "tanh", "sinh", "cosh", "asin", "acos", "pow"};
+                                           "atan", "atan2", "tanh", "sinh", "cosh", "asin", "acos", "pow", "sign_nz"};
   return names;
 }
 
@@ -148,6 +148,12 @@ int ExprGraph::negate(int id) {
 
 std::pair<int, bool> ExprGraph::sign_normal(int id) {
   const Node& n = node(id);
+  if (n.kind == NodeKind::Mul) {
+    // A product's sign is its coefficient's; normalize the sums inside it first (they may carry
+    // the sign GiNaC left there), then take the coefficient positive.
+    if (n.value.is_negative()) return {negate(id), true};
+    return {id, false};
+  }
   if (n.kind != NodeKind::Add || n.args.empty()) return {id, false};
   const Node& first = node(n.args.front());
   if (first.kind == NodeKind::Mul && first.value.is_negative()) return {negate(id), true};

@@ -68,7 +68,8 @@ class ExprGraph {
   int negate(int id);
   // A sum and its negative are one expression up to sign; GiNaC keeps the sign inside or outside
   // a product depending on its run-dependent term order. Returns the sum with its first term (in
-  // the sign-blind canonical order) positive, and whether it had to be negated.
+  // the sign-blind canonical order) positive, or the product with a positive coefficient, and
+  // whether it had to be negated. Products are built with their sums already normalized.
   std::pair<int, bool> sign_normal(int id);
   bool before(NodeKind parent, int a, int b) const;  // canonical order of siblings
 

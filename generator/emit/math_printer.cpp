@@ -141,6 +141,7 @@ class MathPrinter {
         {"log", "\\log"},   {"atan", "\\arctan"}, {"atan2", "\\operatorname{atan2}"},
         {"tanh", "\\tanh"}, {"sinh", "\\sinh"}, {"cosh", "\\cosh"}, {"asin", "\\arcsin"},
         {"acos", "\\arccos"}, {"sign", "\\operatorname{sign}"}, {"sat", "\\operatorname{sat}"},
+        {"sign_nz", "\\operatorname{sign}_{\\neq 0}"},
         {"pow", "\\operatorname{pow}"}};
     if (n.function == "abs") return {"\\left|" + joined + "\\right|", kAtom};
     return {names.at(n.function) + "\\left(" + joined + "\\right)", kAtom};

@@ -52,6 +52,7 @@ struct Derivation {
 
   std::vector<NamedExpr> monitors;       // in working states
   std::vector<Parameter> params;         // the recipe's own (gains)
+  std::map<std::string, double> ctrl_init;  // initial values of controller states (default 0)
   GiNaC::exmap param_values;             // every parameter symbol -> default (plant's and recipe's)
 
   void record(const std::string& key, const GiNaC::ex& value) { ledger[key] = value; }

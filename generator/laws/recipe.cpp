@@ -84,8 +84,11 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
   c.what = "closed-loop linearization at the origin";
   std::vector<ex> states, field;
   closed_loop(law, states, field);
+  // The plant at its origin, the controller at its initial state (the hover thrust of a dynamic
+  // extension is g, not 0).
   GiNaC::exmap origin;
   for (const auto& s : states) origin[s] = 0;
+  for (size_t i = 0; i < law.ctrl_state.size(); ++i) origin[law.ctrl_state[i]] = exact_value(law.ctrl_init[i]);
   const ex w = GiNaC::wild(0);
   bool switching = false, smooth = true;
   for (auto& f : field) {
@@ -113,7 +116,7 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
     return c;
   }
   try {
-    const HurwitzResult h = routh_hurwitz(jacobian_at(field, states, {}));
+    const HurwitzResult h = routh_hurwitz(jacobian_at(field, states, origin));
     c.holds = h.hurwitz;
     c.detail = h.summary() + (switching ? " (switching terms sign(.) excluded)" : "");
   } catch (const std::invalid_argument& e) {
@@ -136,13 +139,19 @@ Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
   const WorkingSystem& w = d.ws;
   for (const auto& u : w.plant_inputs) law.output.push_back(w.in_plant_terms(u));
   for (const auto& c : w.ctrl_states) {
-    int found = -1;
-    for (size_t i = 0; i < w.states.size(); ++i)
-      if (w.in_plant_terms(w.states[i]).is_equal(c)) found = static_cast<int>(i);
-    if (found < 0) throw DerivationError("controller state '" + name_of(c) + "' is not a coordinate of the design");
+    ex rhs;
+    if (auto it = w.ctrl_dynamics.find(c); it != w.ctrl_dynamics.end()) {
+      rhs = it->second;
+    } else {
+      int found = -1;
+      for (size_t i = 0; i < w.states.size(); ++i)
+        if (w.in_plant_terms(w.states[i]).is_equal(c)) found = static_cast<int>(i);
+      if (found < 0) throw DerivationError("controller state '" + name_of(c) + "' is not a coordinate of the design");
+      rhs = w.rhs[static_cast<size_t>(found)];
+    }
     law.ctrl_state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(c));
-    law.ctrl_rhs.push_back(w.in_plant_terms(w.rhs[static_cast<size_t>(found)]));
-    law.ctrl_init.push_back(0);
+    law.ctrl_rhs.push_back(w.in_plant_terms(rhs));
+    law.ctrl_init.push_back(d.ctrl_init.count(name_of(c)) ? d.ctrl_init.at(name_of(c)) : 0);
   }
   for (const auto& m : d.monitors) law.monitors.push_back({m.name, w.in_plant_terms(m.value)});
   return law;
@@ -152,6 +161,7 @@ Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
 // coordinate changes (no controller states involved).
 void attach_design_maps(const Derivation& d, Law& law) {
   const WorkingSystem& w = d.at_snapshot;
+  if (w.plant_state.empty()) return;  // a normal form without a known inverse
   std::vector<ex> from, to;
   for (const auto& s : w.states) from.push_back(w.in_plant_terms(s));
   for (const auto& x : w.plant_state) to.push_back(substitute(x, d.to_design));
@@ -521,6 +531,13 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
   }
 
   StepContext ctx{project, d, scope, overrides};
+  // [ctrl_init]: initial values of controller states, expressions of the parameters' defaults
+  // (the extended thrust starts at the hover value g, away from its singular value 0).
+  std::vector<std::pair<std::string, SourcedText>> ctrl_init;
+  if (auto ci = root.optional_table("ctrl_init")) {
+    for (const auto& k : ci->keys_in_file_order()) ctrl_init.push_back({k, ci->text(k)});
+    ci->finish();
+  }
   if (auto latex = root.optional_table("latex")) {
     for (const auto& k : latex->keys_in_file_order()) ctx.latex[k] = latex->string(k);
     latex->finish();
@@ -529,6 +546,14 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
   for (const auto& inc : ctx.included) {
     register_source(project, inc);
     base.also_from.push_back(source_label(project.spec_path, inc));
+  }
+  for (const auto& [name, text] : ctrl_init) {
+    const ex v = substitute(parse_expression(text.text, scope, text.where), d.param_values).evalf();
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) throw SpecError(text.where, "must be a number at the parameters' defaults");
+    bool found = false;
+    for (const auto& c : d.ws.ctrl_states) found = found || name_of(c) == name;
+    if (!found) throw SpecError(text.where, "'" + name + "' is not a controller state of this design");
+    d.ctrl_init[name] = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
   }
   if (emits && !d.ws.inputs.empty()) {
     std::string names;

@@ -183,6 +183,23 @@ std::vector<double> TomlTable::numbers(const std::string& key) {
   return out;
 }
 
+std::vector<std::vector<std::string>> TomlTable::string_lists(const std::string& key) {
+  const toml::node& n = require(key);
+  const toml::array* a = n.as_array();
+  if (!a) fail(key, "expected an array of arrays of strings, found " + type_name(n));
+  std::vector<std::vector<std::string>> out;
+  for (const auto& row : *a) {
+    const toml::array* r = row.as_array();
+    if (!r) fail(key, "expected an array of arrays of strings, found an element that is " + type_name(row));
+    out.emplace_back();
+    for (const auto& e : *r) {
+      if (!e.is_string()) fail(key, "expected strings in the inner arrays, found " + type_name(e));
+      out.back().emplace_back(*e.value<std::string>());
+    }
+  }
+  return out;
+}
+
 TomlTable TomlTable::table(const std::string& key) {
   const toml::node& n = require(key);
   if (!n.is_table()) fail(key, "expected a table, found " + type_name(n));

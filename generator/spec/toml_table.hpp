@@ -39,6 +39,7 @@ class TomlTable {
   bool boolean(const std::string& key, bool fallback);
   std::vector<std::string> strings(const std::string& key);
   std::vector<double> numbers(const std::string& key);
+  std::vector<std::vector<std::string>> string_lists(const std::string& key);  // [["a", "b"], ["c"]]
   TomlTable table(const std::string& key);
   std::optional<TomlTable> optional_table(const std::string& key);
   std::vector<TomlTable> tables(const std::string& key);  // an array of tables

@@ -59,6 +59,18 @@ REGISTER_FUNCTION(sign, eval_func(sign_eval).evalf_func(sign_evalf).derivative_f
                             .latex_name("\\operatorname{sign}"))
 REGISTER_FUNCTION(sat, eval_func(sat_eval).evalf_func(sat_evalf).latex_name("\\operatorname{sat}"))
 
+namespace {
+ex sign_nz_eval(const ex& x) {
+  if (GiNaC::is_exactly_a<numeric>(x) && GiNaC::ex_to<numeric>(x).is_real())
+    return GiNaC::ex_to<numeric>(x).is_negative() ? -1 : 1;
+  return sign_nz(x).hold();
+}
+ex sign_nz_evalf(const ex& x) { return GiNaC::is_exactly_a<numeric>(x) ? sign_nz_eval(x) : sign_nz(x).hold(); }
+}  // namespace
+
+REGISTER_FUNCTION(sign_nz, eval_func(sign_nz_eval).evalf_func(sign_nz_evalf).derivative_func(sign_deriv)
+                               .latex_name("\\operatorname{sign}_{\\neq 0}"))
+
 void ensure_functions_registered() {}
 
 ex simplify_sign_products(const ex& e) {

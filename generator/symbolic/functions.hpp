@@ -13,6 +13,9 @@ namespace lawgen {
 
 DECLARE_FUNCTION_1P(sign)
 DECLARE_FUNCTION_1P(sat)
+// sign_nz(x) = +1 for x >= 0, -1 for x < 0: never 0, for shifting a denominator away from 0
+// (x + delta*sign_nz(x) has |.| >= delta), as SymForce does with sign_no_zero.
+DECLARE_FUNCTION_1P(sign_nz)
 
 // Registers nothing by itself; calling it forces the translation unit that registers the functions
 // to be linked, so that GiNaC's parser knows `sign` and `sat` before any spec is read.

@@ -32,7 +32,7 @@ const std::set<std::string>& reserved_names() {
       "out",
       // Functions and constants of the expression language.
       "sin", "cos", "tan", "exp", "log", "sqrt", "abs", "sign", "sat", "atan", "atan2", "tanh",
-      "sinh", "cosh", "asin", "acos", "pow", "Pi", "Euler", "Catalan", "I", "D"};
+      "sinh", "cosh", "asin", "acos", "pow", "sign_nz", "Pi", "Euler", "Catalan", "I", "D"};
   return names;
 }
 

@@ -21,6 +21,7 @@ void WorkingSystem::substitute_inputs(const GiNaC::exmap& values) {
   for (auto& r : rhs) r = substitute(r, values);
   for (auto& u : plant_inputs) u = substitute(u, values);
   for (auto& [u, v] : realized) v = substitute(v, values);
+  for (auto& [c, v] : ctrl_dynamics) v = substitute(v, values);
   for (const auto& [u, v] : values) realized[u] = v;
   inputs.erase(std::remove_if(inputs.begin(), inputs.end(), [&](const ex& u) { return values.count(u) > 0; }),
                inputs.end());

@@ -33,6 +33,9 @@ struct WorkingSystem {
   std::vector<GiNaC::ex> ctrl_states;   // controller states (dynamic extensions), in the plant's terms
   std::vector<std::string> assumptions; // equations imposed though the inputs cannot realize them
   GiNaC::exmap realized;                // inputs chosen so far -> their values (in states)
+  // Controller states that are no longer coordinates (a normal form replaced them) and their
+  // dynamics, in symbols to_plant maps.
+  GiNaC::exmap ctrl_dynamics;
 
   bool exact() const { return assumptions.empty(); }
   int index_of(const GiNaC::ex& state) const;  // -1 when not a current state

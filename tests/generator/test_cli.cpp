@@ -134,4 +134,17 @@ TEST(Cli, SetChangesDefaultsInGeneratedCode) {
   fs::remove_all(out);
 }
 
+TEST(Cli, AnotherEpsGivesAConsistentDerivationAndReport) {
+  // eps enters the ASMC zero dynamics eps*theta'' = g*sin(theta): with g = 1 their roots are
+  // +-sqrt(1/eps), +-3.16 at the default eps = 0.1 and +-1.83 at eps = 0.3.
+  const fs::path out = fresh_dir("eps03");
+  ASSERT_EQ(run("generate " + kSpec + " --set eps=0.3 --out " + out.string()).code, 0);
+  const auto files = read_tree(out);
+  const std::string& report = files.at("report/derivation.md");
+  EXPECT_NE(report.find("zero dynamics: characteristic polynomial s^2 - 10/3"), std::string::npos);
+  EXPECT_NE(report.find("roots 1.83, -1.83"), std::string::npos);
+  EXPECT_EQ(report.find("s^2 - 10:"), std::string::npos);
+  fs::remove_all(out);
+}
+
 }  // namespace
