@@ -37,11 +37,13 @@ set(LAWGEN_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples)
 add_subdirectory(generator)
 add_subdirectory(runtime)
 
-# `cmake --build build --target regenerate` rewrites generated/ from the specs in examples/.
+# `cmake --build build --target regenerate` rewrites generated/ from the specs in examples/: the
+# PVTOL project at the top of generated/, every other project in a folder of its own.
 add_custom_target(regenerate
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml --out ${LAWGEN_GENERATED_DIR}
+  COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml --out ${LAWGEN_GENERATED_DIR}/quadrotor
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "Regenerating generated/ from examples/pvtol/pvtol.toml"
+  COMMENT "Regenerating generated/ from examples/"
   VERBATIM)
 
 if(LAWGEN_BUILD_TESTS)

@@ -3,3 +3,4 @@ include(GoogleTest)
 
 add_subdirectory(runtime)
 add_subdirectory(generator)
+add_subdirectory(plants)

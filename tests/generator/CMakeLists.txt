@@ -7,13 +7,11 @@ add_executable(generator_tests
   test_expr_graph.cpp
   test_lie.cpp
   test_backstepping.cpp
-  test_generated_numeric.cpp
   test_cli.cpp
   test_thesis_errata.cpp
   test_design_checks.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
-target_include_directories(generator_tests PRIVATE ${LAWGEN_GENERATED_DIR})
 target_compile_definitions(generator_tests PRIVATE
   LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
   LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}"
@@ -23,12 +21,23 @@ target_compile_definitions(generator_tests PRIVATE
 add_dependencies(generator_tests lawgen)
 gtest_discover_tests(generator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The generated headers compile stand-alone under the strictest warnings, for float and double.
-foreach(scalar float double)
-  add_test(NAME generated_headers_compile_strict_${scalar}
-    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
-            -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
-            -Wold-style-cast -Wuseless-cast -Wcast-qual -Wundef -Werror
-            -DLAWGEN_TEST_SCALAR=${scalar} -I${LAWGEN_GENERATED_DIR}
-            ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
-endforeach()
+# Per generated project (its folder and its spec): every generated function against GiNaC, and
+# the headers compiling stand-alone under the strictest warnings, for float and double.
+function(lawgen_generated_project_tests name folder spec)
+  add_executable(generated_numeric_${name} test_generated_numeric.cpp)
+  target_link_libraries(generated_numeric_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
+  target_include_directories(generated_numeric_${name} PRIVATE ${folder})
+  target_compile_definitions(generated_numeric_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
+  gtest_discover_tests(generated_numeric_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  foreach(scalar float double)
+    add_test(NAME generated_headers_compile_strict_${name}_${scalar}
+      COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
+              -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
+              -Wold-style-cast -Wuseless-cast -Wcast-qual -Wundef -Werror
+              -DLAWGEN_TEST_SCALAR=${scalar} -I${folder}
+              ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
+  endforeach()
+endfunction()
+
+lawgen_generated_project_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
+lawgen_generated_project_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)

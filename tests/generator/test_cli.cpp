@@ -50,19 +50,37 @@ fs::path fresh_dir(const std::string& name) {
 
 const std::string kSpec = LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml";
 
-TEST(Regeneration, IsByteIdenticalToCheckedInGeneratedFolder) {
+// The files a generation owns in `folder`: those its MANIFEST lists, and the MANIFEST (a project
+// may hold another project's folder inside it).
+std::map<std::string, std::string> manifest_tree(const fs::path& folder) {
+  std::map<std::string, std::string> all = read_tree(folder), owned;
+  std::istringstream manifest(all["MANIFEST"]);
+  owned["MANIFEST"] = all["MANIFEST"];
+  for (std::string line; std::getline(manifest, line);)
+    if (!line.empty() && line[0] != '#') owned[line] = all[line];
+  return owned;
+}
+
+struct GeneratedProject {
+  std::string name, spec, folder;
+};
+
+class Regeneration : public ::testing::TestWithParam<GeneratedProject> {};
+
+TEST_P(Regeneration, IsByteIdenticalToCheckedInGeneratedFolder) {
   // Two separate processes (GiNaC's term order differs between processes), both compared with
   // the checked-in generated/ folder. On failure the diff is printed.
+  const GeneratedProject& p = GetParam();
   const fs::path a = fresh_dir("regen_a"), b = fresh_dir("regen_b");
-  ASSERT_EQ(run("generate " + kSpec + " --out " + a.string()).code, 0);
-  ASSERT_EQ(run("generate " + kSpec + " --out " + b.string()).code, 0);
-  const auto checked_in = read_tree(LAWGEN_GENERATED_DIR), first = read_tree(a), second = read_tree(b);
+  ASSERT_EQ(run("generate " + p.spec + " --out " + a.string()).code, 0);
+  ASSERT_EQ(run("generate " + p.spec + " --out " + b.string()).code, 0);
+  const auto checked_in = manifest_tree(p.folder), first = read_tree(a), second = read_tree(b);
   if (first != second) {
     std::system(("diff -ru " + a.string() + " " + b.string()).c_str());
     ADD_FAILURE() << "two runs of lawgen on the same spec differ (diff above)";
   }
   if (first != checked_in) {
-    const std::string diff = "diff -ru " + std::string(LAWGEN_GENERATED_DIR) + " " + a.string();
+    const std::string diff = "diff -ru -x quadrotor " + p.folder + " " + a.string();
     std::system(diff.c_str());
     ADD_FAILURE() << "generated/ differs from what the spec gives (diff above); regenerate with "
                      "`cmake --build build --target regenerate`";
@@ -70,6 +88,13 @@ TEST(Regeneration, IsByteIdenticalToCheckedInGeneratedFolder) {
   fs::remove_all(a);
   fs::remove_all(b);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Projects, Regeneration,
+    ::testing::Values(GeneratedProject{"pvtol", LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml", LAWGEN_GENERATED_DIR},
+                      GeneratedProject{"quadrotor", LAWGEN_EXAMPLES_DIR "/quadrotor/quadrotor.toml",
+                                       LAWGEN_GENERATED_DIR "/quadrotor"}),
+    [](const ::testing::TestParamInfo<GeneratedProject>& i) { return i.param.name; });
 
 TEST(Regeneration, RewritesOnlyChangedFiles) {
   const fs::path a = fresh_dir("regen_incremental");

@@ -73,7 +73,8 @@ struct Worst {
   }
 };
 
-std::unique_ptr<Project> project() { return load_project(LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml", Overrides{}); }
+// The spec whose generated folder this binary was compiled against (see CMakeLists.txt).
+std::unique_ptr<Project> project() { return load_project(LAWGEN_NUMERIC_SPEC, Overrides{}); }
 
 TEST(GeneratedNumeric, RegistryMatchesProject) {
   auto p = project();
@@ -148,7 +149,6 @@ TEST(GeneratedNumeric, LawsMatchGinac) {
 TEST(GeneratedNumeric, DesignMapsMatchGinacAndInvertEachOther) {
   auto proj = project();
   Sampler s(3);
-  ASSERT_GT(lawgen_generated::kNumDesignMaps, 0);
   for (int k = 0; k < lawgen_generated::kNumDesignMaps; ++k) {
     const auto& info = *lawgen_generated::kDesignMaps[k];
     const Law* law = nullptr;

@@ -1,0 +1,70 @@
+// Running a generated law on its plant from a registry entry, with parameters set by name: the
+// small harness the plant-level behaviour tests share.
+#pragma once
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "simulation/closed_loop.hpp"
+#include "simulation/simulate.hpp"
+
+namespace lawgen_test {
+
+// `Registry` is the generated namespace's LawInfo/PlantInfo pair (both registries share types
+// by name but not by identity, so this is a template).
+template <class LawInfo>
+struct Run {
+  const LawInfo* law = nullptr;
+  std::map<std::string, double> plant_set, law_set;  // parameter overrides by name
+  std::vector<double> x0, c0;                          // c0 empty: the law's defaults
+  lawsim::SimOptions options;
+  // Additive disturbance on the plant's state derivative, d(t, x, dx); empty for none.
+  std::function<void(double, const double*, double*)> disturbance;
+};
+
+template <class Info>
+std::vector<double> params_of(const Info& info, int n, const char* const* names, const double* defaults,
+                              const std::map<std::string, double>& set) {
+  std::vector<double> p(defaults, defaults + n);
+  for (const auto& [name, value] : set) {
+    bool found = false;
+    for (int i = 0; i < n; ++i)
+      if (name == names[i]) {
+        p[static_cast<size_t>(i)] = value;
+        found = true;
+      }
+    if (!found) throw std::invalid_argument(std::string("no parameter ") + name + " in " + info.name);
+  }
+  return p;
+}
+
+template <class LawInfo>
+lawsim::Summary simulate(const Run<LawInfo>& r) {
+  const auto& law = *r.law;
+  const auto& plant = *law.plant;
+  const std::vector<double> pp = params_of(plant, plant.num_params, plant.param_names, plant.param_defaults, r.plant_set);
+  const std::vector<double> lp = params_of(law, law.num_params, law.param_names, law.param_defaults, r.law_set);
+  lawsim::LoopDims dims{plant.num_states, plant.num_inputs, law.num_ctrl_states};
+  auto f = [&](const double* x, const double* u, double* dx) { plant.rhs(x, u, pp.data(), dx); };
+  auto h = [&](const double* x, const double* c, double* u, double* dc) { law.eval(x, c, lp.data(), u, dc); };
+  Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(r.x0.data(), static_cast<Eigen::Index>(r.x0.size()));
+  Eigen::VectorXd c0(law.num_ctrl_states);
+  for (int i = 0; i < law.num_ctrl_states; ++i)
+    c0(i) = r.c0.empty() ? law.ctrl_state_init[i] : r.c0[static_cast<size_t>(i)];
+  if (r.disturbance) {
+    auto d = [&](double t, const double* x, double* dx) { r.disturbance(t, x, dx); };
+    lawsim::ClosedLoop loop(dims, f, h, d);
+    return lawsim::simulate(loop, r.options, x0, c0);
+  }
+  lawsim::ClosedLoop loop(dims, f, h);
+  return lawsim::simulate(loop, r.options, x0, c0);
+}
+
+}  // namespace lawgen_test

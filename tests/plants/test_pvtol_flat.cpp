@@ -1,0 +1,149 @@
+// The flat-output design (recipes/flat_backstepping.toml) on the true PVTOL: what issue #5 asks
+// of a stabilizing law, asserted as invariants of whole runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "closed_loop_run.hpp"
+#include "registry.hpp"
+
+namespace {
+
+using lawgen_generated::LawInfo;
+
+const LawInfo& law_named(const std::string& name) {
+  for (int i = 0; i < lawgen_generated::kNumLaws; ++i)
+    if (name == lawgen_generated::kLaws[i]->name) return *lawgen_generated::kLaws[i];
+  throw std::invalid_argument("no law " + name);
+}
+
+// The thesis' initial conditions (ch. 4). Those of §3.1's figures are the aircraft's state (3.2);
+// those of §3.2 and §3.3 are states of the chain (3.27), mapped to the aircraft by the inverse of
+// the eps-shift (the generated design map of the backstepping design) at each eps.
+struct Ic {
+  const char* figure;
+  std::vector<double> x;
+  bool chain;
+};
+const std::vector<Ic> kThesisIcs{{"4.1", {0.5, 0, 0.3, 0.1, 0, 0}, false},
+                                 {"4.4", {1, 0.5, 0, 1, 0.3, 0.2}, false},
+                                 {"4.7", {10.5, 0, 0.3, 0.1, 0, 0}, false},
+                                 {"4.10", {1, 0.5, 0, 0.3, 0, 0.5}, true},
+                                 {"4.16", {0, 0, 0.18, 0, 0, 0}, true}};
+
+std::vector<double> aircraft_state(const Ic& ic, double eps) {
+  if (!ic.chain) return ic.x;
+  const lawgen_generated::DesignMapInfo* map = nullptr;
+  for (int i = 0; i < lawgen_generated::kNumDesignMaps; ++i)
+    if (std::string(lawgen_generated::kDesignMaps[i]->law->name) == "chain6.thesis_bs_derived")
+      map = lawgen_generated::kDesignMaps[i];
+  if (!map) throw std::logic_error("no design map of the backstepping design");
+  std::vector<double> p(map->true_plant->param_defaults, map->true_plant->param_defaults + map->true_plant->num_params);
+  for (int i = 0; i < map->true_plant->num_params; ++i)
+    if (std::string(map->true_plant->param_names[i]) == "eps") p[static_cast<size_t>(i)] = eps;
+  std::vector<double> x(6);
+  map->plant_from_design(ic.x.data(), p.data(), x.data());
+  return x;
+}
+
+lawgen_test::Run<LawInfo> flat_run(const Ic& ic, double eps, double g) {
+  lawgen_test::Run<LawInfo> r;
+  r.law = &law_named("pvtol.flat_bs");
+  r.plant_set = {{"eps", eps}, {"g", g}};
+  r.law_set = {{"eps", eps}, {"g", g}};
+  r.x0 = aircraft_state(ic, eps);
+  r.c0 = {g, 0};  // the extended thrust starts at the hover value
+  r.options.t_end = 30;
+  return r;
+}
+
+constexpr double kHalfPi = 1.5707963267948966;
+
+TEST(PvtolFlat, EveryThesisInitialConditionSettlesWithinThirtySecondsForAnyEpsAndG) {
+  for (const Ic& ic : kThesisIcs)
+    for (double eps : {0.01, 0.1, 0.5, 1.0})
+      for (double g : {1.0, 9.81}) {
+        const lawsim::Summary s = lawgen_test::simulate(flat_run(ic, eps, g));
+        SCOPED_TRACE(std::string("fig. ") + ic.figure + " eps " + std::to_string(eps) + " g " + std::to_string(g));
+        EXPECT_TRUE(s.settled) << "final |x| = " << s.final_state_norm;
+        ASSERT_TRUE(s.settling_time.has_value());
+        EXPECT_LT(*s.settling_time, 30.0);
+        EXPECT_LT(s.max_abs_state(4), kHalfPi) << "theta left (-pi/2, pi/2)";
+      }
+}
+
+TEST(PvtolFlat, SettlesWithTwentyPercentEpsMismatchBetweenLawAndAircraft) {
+  for (const Ic& ic : kThesisIcs)
+    for (double mismatch : {0.8, 1.2})
+      for (double g : {1.0, 9.81}) {
+        auto r = flat_run(ic, 0.1, g);
+        r.plant_set["eps"] = 0.1 * mismatch;
+        const lawsim::Summary s = lawgen_test::simulate(r);
+        SCOPED_TRACE(std::string("fig. ") + ic.figure + " eps_plant/eps_law " + std::to_string(mismatch));
+        EXPECT_TRUE(s.settled) << "final |x| = " << s.final_state_norm;
+        EXPECT_LT(s.max_abs_state(4), kHalfPi);
+      }
+}
+
+TEST(PvtolFlat, SettlesUnderSampledDataControlAtOneHundredHertzAndOneKilohertz) {
+  for (const Ic& ic : kThesisIcs)
+    for (double rate : {100.0, 1000.0}) {
+      auto r = flat_run(ic, 0.1, 9.81);
+      r.options.method = lawsim::Method::kSampled;
+      r.options.sample_rate = rate;
+      const lawsim::Summary s = lawgen_test::simulate(r);
+      SCOPED_TRACE(std::string("fig. ") + ic.figure + " at " + std::to_string(rate) + " Hz");
+      EXPECT_TRUE(s.settled) << "final |x| = " << s.final_state_norm;
+    }
+}
+
+TEST(PvtolFlat, BoundedDisturbancesLeaveABoundedSmallError) {
+  // d(t) = 0.1 sin(t): matched (on omega', the channel of u2) and unmatched (on vx'). The law has
+  // no integral action, so the state does not settle to 0; it must stay bounded and near it.
+  for (int channel : {5, 1})
+    for (const Ic& ic : kThesisIcs) {
+      auto r = flat_run(ic, 0.1, 9.81);
+      r.disturbance = [channel](double t, const double*, double* d) {
+        for (int i = 0; i < 6; ++i) d[i] = 0;
+        d[channel] = 0.1 * std::sin(t);
+      };
+      const lawsim::Summary s = lawgen_test::simulate(r);
+      SCOPED_TRACE(std::string("fig. ") + ic.figure + (channel == 5 ? " matched" : " unmatched"));
+      EXPECT_FALSE(s.diverged());
+      EXPECT_LT(s.final_state_norm, 0.5);
+      EXPECT_LT(s.max_abs_state(4), kHalfPi);
+    }
+}
+
+TEST(PvtolFlat, NoNanOrInfAtAndNearZeroThrust) {
+  // The decoupling matrix is singular at ubar = 0; the law shifts it to ubar + delta*sign_nz(ubar)
+  // in every denominator. At ubar = 0 exactly, at +-1e-300 and +-1e-9, from random states, every
+  // output is finite.
+  const LawInfo& law = law_named("pvtol.flat_bs");
+  std::vector<double> p(law.param_defaults, law.param_defaults + law.num_params);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> d(-2, 2);
+  for (double ubar : {0.0, 1e-300, -1e-300, 1e-9, -1e-9, 1e-3, -1e-3}) {
+    for (int n = 0; n < 200; ++n) {
+      double x[6], c[2] = {ubar, d(rng)}, u[2], dc[2], m[16];
+      for (double& xi : x) xi = d(rng);
+      law.eval(x, c, p.data(), u, dc);
+      law.monitors(x, c, p.data(), m);
+      for (double v : {u[0], u[1], dc[0], dc[1]}) ASSERT_TRUE(std::isfinite(v)) << "ubar = " << ubar;
+      for (int i = 0; i < law.num_monitors; ++i) ASSERT_TRUE(std::isfinite(m[i]));
+    }
+  }
+}
+
+TEST(PvtolFlat, StartingAtZeroThrustStaysFinite) {
+  // Started on the singular set (ubar(0) = 0, not the hover value) the run stays finite; what it
+  // does is reported, not assumed: it either settles or at least does not diverge.
+  auto r = flat_run(kThesisIcs[0], 0.1, 9.81);
+  r.c0 = {0, 0};
+  const lawsim::Summary s = lawgen_test::simulate(r);
+  EXPECT_FALSE(s.diverged());
+  EXPECT_TRUE(std::isfinite(s.final_state_norm));
+}
+
+}  // namespace
