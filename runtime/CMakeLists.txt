@@ -23,3 +23,24 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
 else()
   message(STATUS "lawsim: ${LAWGEN_GENERATED_DIR}/registry.hpp not generated yet; not building lawsim")
 endif()
+
+# lawrun: the batch scenario runner of the default job (examples/pvtol/scenarios.toml), with the
+# generated registry linked in. lawrun_lib is all of it but main(), for the tests; it needs only
+# law_table.hpp, which is generated too.
+if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
+  find_package(Threads REQUIRED)
+  add_library(lawrun_lib STATIC
+    lawrun/scenario.cpp
+    lawrun/metrics.cpp
+    lawrun/runner.cpp
+    lawrun/report.cpp
+    lawrun/plots.cpp)
+  target_include_directories(lawrun_lib PUBLIC ${LAWGEN_GENERATED_DIR})
+  target_link_libraries(lawrun_lib
+    PUBLIC lawsim_core
+    PRIVATE tomlplusplus::tomlplusplus mstch::mstch Threads::Threads lawgen_warnings)
+
+  add_executable(lawrun lawrun/main.cpp)
+  target_link_libraries(lawrun PRIVATE lawrun_lib CLI11::CLI11 lawgen_warnings)
+  target_compile_definitions(lawrun PRIVATE LAWRUN_DEFAULT_TEMPLATES="${LAWGEN_TEMPLATES_DIR}/plots")
+endif()

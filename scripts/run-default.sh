@@ -16,6 +16,6 @@ cmake --preset default >/dev/null
 cmake --build --preset default --target lawsim lawrun
 
 mkdir -p "$out"
-./build/runtime/lawrun examples/pvtol/scenarios.toml --lawsim ./build/runtime/lawsim --out "$out"
+./build/runtime/lawrun examples/pvtol/scenarios.toml --out "$out"
 cp generated/report/derivation.md "$out/derivation.md"
 echo "default job: report in $out/report.md, derivation in $out/derivation.md, plots in $out/plots/"

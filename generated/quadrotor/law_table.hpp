@@ -9,6 +9,7 @@
 //   law:     eval(state, ctrl, params, input, ctrl_dot)      input = h(state, ctrl),
 //                                                            ctrl_dot = k(state, ctrl)
 //   monitor: monitors(state, ctrl, params, monitor)          quantities worth plotting (z_i, s, V)
+//   init:    ctrl_init(params, ctrl)                         the law's initial state
 // `ctrl` is the law's own state (dynamic extension, adaptive estimates, integrators); it may be
 // empty. A law's params are the params of its plant, in the plant's order, followed by the law's
 // own (gains). All arrays are caller-owned; nothing allocates.
@@ -20,6 +21,9 @@ using PlantRhsFn = void (*)(const double* state, const double* input, const doub
 using LawEvalFn = void (*)(const double* state, const double* ctrl, const double* params, double* input,
                            double* ctrl_dot);
 using MonitorFn = void (*)(const double* state, const double* ctrl, const double* params, double* monitor);
+// The controller's initial state for given params (a dynamic extension of the thrust starts at
+// the hover value g); ctrl_state_init holds its value at the default params.
+using CtrlInitFn = void (*)(const double* params, double* ctrl);
 
 struct PlantInfo {
   const char* name;   // e.g. "pvtol"
@@ -48,6 +52,7 @@ struct LawInfo {
   const char* const* monitor_names;     // nullptr when num_monitors == 0
   LawEvalFn eval;
   MonitorFn monitors;
+  CtrlInitFn ctrl_init;
 };
 
 // For a law on a design model: the maps between the design model's state and the true plant's

@@ -30,7 +30,7 @@ inline constexpr LawInfo k_quadrotor_flat_bs_law = {
     quadrotor_flat_bs::kCtrlStateNames, quadrotor_flat_bs::kCtrlStateInit,
     quadrotor_flat_bs::kParamNames, quadrotor_flat_bs::kParamDefaults,
     quadrotor_flat_bs::kMonitorNames,
-    &quadrotor_flat_bs::eval<double>, &quadrotor_flat_bs::monitors<double>};
+    &quadrotor_flat_bs::eval<double>, &quadrotor_flat_bs::monitors<double>, &quadrotor_flat_bs::ctrl_init<double>};
 
 // Each list ends with a nullptr, so that none is ever empty; the counts exclude it.
 inline constexpr const PlantInfo* kPlants[] = {

@@ -37,6 +37,10 @@ ex canonical_simplify(const ex& e) {
   return simplify_sign_products(r.normal().expand());
 }
 
+ex tidy(const ex& e, double max_terms) {
+  return expanded_terms_bound(e) <= max_terms ? canonical_simplify(e) : e;
+}
+
 ex simplified_difference(const ex& lhs, const ex& rhs) { return canonical_simplify(lhs - rhs); }
 
 IdentityResult check_identity(const ex& lhs, const ex& rhs, const IdentityOptions& options) {

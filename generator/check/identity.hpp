@@ -47,4 +47,8 @@ GiNaC::ex simplified_difference(const GiNaC::ex& lhs, const GiNaC::ex& rhs);
 // Expands and reduces cos(a)^2 -> 1 - sin(a)^2 (repeatedly), then normalizes.
 GiNaC::ex canonical_simplify(const GiNaC::ex& e);
 
+// canonical_simplify when its expansion stays small (a plant's equation), `e` unchanged otherwise
+// (a law, whose shared structure expansion would destroy).
+GiNaC::ex tidy(const GiNaC::ex& e, double max_terms = 200);
+
 }  // namespace lawgen

@@ -162,6 +162,10 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   const EmittedFunction monitors =
       emit_function({"monitors", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}}, {{"monitor", mon}}});
 
+  std::vector<GiNaC::ex> init = l.ctrl_init_expr;
+  init.resize(l.ctrl_state.size(), 0);
+  const EmittedFunction init_fn = emit_function({"ctrl_init", {{"params", psyms}}, {{"ctrl", init}}});
+
   std::vector<std::string> eval_doc = {"The law " + l.qualified_name() + ": " + l.title + "."};
   for (const auto& d : l.definition) eval_doc.push_back(d);
   std::vector<std::string> mon_doc = {"Monitors of " + l.qualified_name() + ", monitor[i] in the order of kMonitorNames."};
@@ -218,6 +222,7 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
                  {"monitor_names", name_list(mon_names)},
                  {"eval", function_context(eval, eval_doc)},
                  {"monitors", function_context(monitors, mon_doc)},
+                 {"init", function_context(init_fn, {"The initial state of the law's own states ctrl for these params."})},
                  {"maps", maps}};
   merge(ctx, banner(o, l.source, fingerprint(srcs)));
   return t.render("law.hpp.mustache", ctx);

@@ -32,6 +32,7 @@ struct LawCheck {
   std::string model;  // plant or design model name
   std::string what;
   bool holds = false;
+  bool decided = true;  // false when the linearization does not exist (|s|^(1/2)) or was not computed
   std::string detail;
 };
 
@@ -52,7 +53,7 @@ struct Derivation {
 
   std::vector<NamedExpr> monitors;       // in working states
   std::vector<Parameter> params;         // the recipe's own (gains)
-  std::map<std::string, double> ctrl_init;  // initial values of controller states (default 0)
+  std::map<std::string, GiNaC::ex> ctrl_init;  // initial values of controller states, in the params (default 0)
   GiNaC::exmap param_values;             // every parameter symbol -> default (plant's and recipe's)
 
   void record(const std::string& key, const GiNaC::ex& value) { ledger[key] = value; }

@@ -28,7 +28,8 @@ struct Law {
   std::vector<std::string> also_from;  // labels of files the recipe included
   const Plant* plant = nullptr;
   std::vector<GiNaC::realsymbol> ctrl_state;
-  std::vector<double> ctrl_init;
+  std::vector<double> ctrl_init;         // at the default parameters
+  std::vector<GiNaC::ex> ctrl_init_expr; // in the parameters (empty: all 0)
   std::vector<Parameter> params;  // the law's own; the plant's come first at run time
   std::vector<GiNaC::ex> output;  // one per plant input, in the plant's input order
   std::vector<GiNaC::ex> ctrl_rhs;

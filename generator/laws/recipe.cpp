@@ -102,6 +102,7 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
   }
   if (!smooth) {
     c.holds = false;
+    c.decided = false;
     c.detail = "not differentiable at the origin (|s|^(1/2) terms); not linearized";
     return c;
   }
@@ -121,6 +122,7 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
     c.detail = h.summary() + (switching ? " (switching terms sign(.) excluded)" : "");
   } catch (const std::invalid_argument& e) {
     c.holds = false;
+    c.decided = false;
     c.detail = std::string("not decided: ") + e.what();
   }
   return c;
@@ -151,7 +153,9 @@ Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
     }
     law.ctrl_state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(c));
     law.ctrl_rhs.push_back(w.in_plant_terms(rhs));
-    law.ctrl_init.push_back(d.ctrl_init.count(name_of(c)) ? d.ctrl_init.at(name_of(c)) : 0);
+    const ex init = d.ctrl_init.count(name_of(c)) ? d.ctrl_init.at(name_of(c)) : ex(0);
+    law.ctrl_init_expr.push_back(init);
+    law.ctrl_init.push_back(GiNaC::ex_to<GiNaC::numeric>(substitute(init, d.param_values).evalf()).to_double());
   }
   for (const auto& m : d.monitors) law.monitors.push_back({m.name, w.in_plant_terms(m.value)});
   return law;
@@ -511,6 +515,9 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
   base.title = head.optional_string("title").value_or(base.name);
   base.source = label;
   const bool emits = head.boolean("emit", true);  // false: a comparison only (the thesis' model)
+  // Designs outside the thesis may share a group in the report's summary ("flat").
+  const std::string report_group = head.optional_string("report").value_or("");
+  const std::string report_title = head.optional_string("report_title").value_or("");
   head.finish();
 
   TomlTable model = root.table("model");
@@ -548,12 +555,13 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
     base.also_from.push_back(source_label(project.spec_path, inc));
   }
   for (const auto& [name, text] : ctrl_init) {
-    const ex v = substitute(parse_expression(text.text, scope, text.where), d.param_values).evalf();
-    if (!GiNaC::is_a<GiNaC::numeric>(v)) throw SpecError(text.where, "must be a number at the parameters' defaults");
+    const ex e = parse_expression(text.text, scope, text.where);
+    const ex v = substitute(e, d.param_values).evalf();
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) throw SpecError(text.where, "must depend on parameters only");
     bool found = false;
     for (const auto& c : d.ws.ctrl_states) found = found || name_of(c) == name;
     if (!found) throw SpecError(text.where, "'" + name + "' is not a controller state of this design");
-    d.ctrl_init[name] = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+    d.ctrl_init[name] = e;
   }
   if (emits && !d.ws.inputs.empty()) {
     std::string names;
@@ -595,6 +603,8 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
     record.summary = thesis->summary;
   } else {
     record.title = base.title;
+    record.section = report_group;
+    record.group_title = report_title;
   }
 
   if (compare) {

@@ -1,5 +1,6 @@
 #include "report/derivation_report.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -80,10 +81,40 @@ std::string verdict_sentence(const DesignRecord& d) {
 
 }  // namespace
 
+// A design outside the thesis: what its laws' linearizations show, per model.
+std::string checks_sentence(const DesignRecord& d) {
+  std::vector<std::string> parts;
+  for (const auto& lc : d.law_checks) {
+    const std::string law = std::string("the ") + (lc.law == "thesis" ? "printed" : "derived") + " law";
+    if (!lc.decided)
+      parts.push_back(law + " on " + lc.model + " has no linearization at the origin (" +
+                      lc.detail.substr(0, lc.detail.find(';')) + "): the simulations decide");
+    else
+      parts.push_back(law + (lc.holds ? " stabilizes " : " does not stabilize ") + lc.model +
+                      " (linearization at the origin" + (lc.holds ? "" : ": " + lc.detail.substr(0, lc.detail.find(';'))) + ")");
+  }
+  return d.title + ": " + join(parts, "; ", "; ");
+}
+
 std::vector<std::string> design_verdicts(const Project& project) {
   std::vector<std::string> out;
   for (const auto& d : project.designs)
     if (!d.claims.empty()) out.push_back(verdict_sentence(d));
+  // Designs outside the thesis that name a report group: one sentence per group.
+  std::vector<std::string> groups;
+  for (const auto& d : project.designs)
+    if (d.claims.empty() && !d.section.empty() && std::find(groups.begin(), groups.end(), d.section) == groups.end())
+      groups.push_back(d.section);
+  for (const auto& g : groups) {
+    std::vector<std::string> parts;
+    std::string title;
+    for (const auto& d : project.designs)
+      if (d.claims.empty() && d.section == g) {
+        parts.push_back(checks_sentence(d));
+        if (title.empty()) title = d.group_title;
+      }
+    out.push_back("§" + g + " " + (title.empty() ? g : title) + ": " + join(parts, "; ", "; ") + ".");
+  }
   return out;
 }
 
@@ -123,7 +154,7 @@ std::string derivation_report(const Project& project, const emit::TemplateSet& t
     for (const auto& lc : d.law_checks)
       checks.push_back(mstch::map{{"law", lc.law == "thesis" ? std::string("as printed") : std::string("as derived")},
                                   {"model", lc.model},
-                                  {"result", std::string(lc.holds ? "holds" : "fails")},
+                                  {"result", std::string(!lc.decided ? "undecided" : lc.holds ? "holds" : "fails")},
                                   {"detail", text(lc.detail)}});
     for (const auto& a : d.assumptions) assumptions.push_back(a);
     for (const auto& l : d.laws) laws.push_back(l);

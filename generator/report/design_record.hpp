@@ -12,7 +12,8 @@ namespace lawgen {
 
 struct DesignRecord {
   std::string title;    // "Backstepping control"
-  std::string section;  // "3.3"
+  std::string section;  // "3.3"; for a design outside the thesis, its report group ("flat") or empty
+  std::string group_title;  // the group's title, for designs outside the thesis
   std::string source;   // recipe label
   std::string summary;  // the recipe's own description of the design
   std::vector<StepRecord> steps;

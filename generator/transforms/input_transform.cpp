@@ -15,13 +15,16 @@ std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_nam
 }  // namespace
 
 InputChangeResult change_inputs(WorkingSystem& w, const InputChange& c) {
-  std::vector<ex> replaced;
+  // Rows in the order of the working system's inputs: an exmap iterates in GiNaC's run-dependent
+  // order, which would flip the determinant's sign from run to run.
   for (const auto& [u, value] : c.definition) {
     bool free = false;
     for (const auto& i : w.inputs) free = free || i.is_equal(u);
     if (!free) throw std::invalid_argument("input change: '" + name_of(u) + "' is not a free input");
-    replaced.push_back(u);
   }
+  std::vector<ex> replaced;
+  for (const auto& i : w.inputs)
+    if (c.definition.count(i)) replaced.push_back(i);
   InputChangeResult r;
   r.jacobian = GiNaC::matrix(static_cast<unsigned>(replaced.size()), static_cast<unsigned>(c.new_inputs.size()));
   for (size_t i = 0; i < replaced.size(); ++i)
@@ -34,6 +37,7 @@ InputChangeResult change_inputs(WorkingSystem& w, const InputChange& c) {
     if (r.determinant.is_zero()) throw std::invalid_argument("input change: the Jacobian du/dw is singular");
   }
   w.substitute_inputs(c.definition);
+  for (auto& e : w.rhs) e = tidy(e);
   for (const auto& n : c.new_inputs) w.inputs.push_back(n);
   return r;
 }

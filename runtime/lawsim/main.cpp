@@ -28,6 +28,7 @@
 #include "output/json.hpp"
 #include "output/summary_json.hpp"
 #include "registry.hpp"
+#include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/simulate.hpp"
 #include "simulation/summary.hpp"
@@ -96,6 +97,13 @@ struct CommandLine {
 };
 
 // A checked request.
+// The law's initial state for its (possibly overridden) parameters.
+Eigen::VectorXd initial_ctrl(const gen::LawInfo& law, const Eigen::VectorXd& law_params) {
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(law.num_ctrl_states);
+  if (law.ctrl_init) law.ctrl_init(law_params.data(), c.data());
+  return c;
+}
+
 struct Request {
   const gen::LawInfo* law = nullptr;
   Eigen::VectorXd plant_params;
@@ -251,7 +259,7 @@ Request check(const CommandLine& cl) {
                      : Eigen::VectorXd::Zero(plant.num_states);
   r.c0 = cl.ctrl_ic_given ? parse_vector("--ctrl-ic", cl.ctrl_ic, ctrl_names,
                                          fmt::format("the controller states of law '{}'", law.name))
-                          : defaults(law.ctrl_state_init, law.num_ctrl_states);
+                          : initial_ctrl(law, r.law_params);
 
   r.sim.t_end = parse_positive("--t-end", cl.t_end);
   parse_method(cl.method, r.sim);
@@ -270,18 +278,8 @@ Request check(const CommandLine& cl) {
   return r;
 }
 
-// The generated functions with their parameter vectors bound, in ClosedLoop's calling convention.
-struct BoundPlant {
-  gen::PlantRhsFn rhs;
-  const double* params;
-  void operator()(const double* x, const double* u, double* x_dot) const { rhs(x, u, params, x_dot); }
-};
-
-struct BoundLaw {
-  gen::LawEvalFn eval;
-  const double* params;
-  void operator()(const double* x, const double* c, double* u, double* c_dot) const { eval(x, c, params, u, c_dot); }
-};
+using lawsim::BoundLaw;
+using lawsim::BoundPlant;
 
 // One run; output rows go to `sink` (see lawsim::simulate) when one is given.
 template <class... Sink>

@@ -14,7 +14,8 @@
       const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, LAWGEN_TEST_SCALAR*, \
       LAWGEN_TEST_SCALAR*);                                                                       \
   template void lawgen_generated::ns::monitors<LAWGEN_TEST_SCALAR>(                             \
-      const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, LAWGEN_TEST_SCALAR*);
+      const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, const LAWGEN_TEST_SCALAR*, LAWGEN_TEST_SCALAR*); \
+  template void lawgen_generated::ns::ctrl_init<LAWGEN_TEST_SCALAR>(const LAWGEN_TEST_SCALAR*, LAWGEN_TEST_SCALAR*);
 
 #define LAWGEN_INSTANTIATE_MAPS(ns)                                                               \
   template void lawgen_generated::ns::design_state_from_plant<LAWGEN_TEST_SCALAR>(                \

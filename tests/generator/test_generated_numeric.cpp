@@ -26,9 +26,11 @@ struct PlantF32 {
 struct LawF32 {
   void (*eval)(const float*, const float*, const float*, float*, float*);
   void (*monitors)(const float*, const float*, const float*, float*);
+  void (*ctrl_init)(const float*, float*);
 };
 #define LAWGEN_PLANT_F32(ns) PlantF32{&lawgen_generated::ns::rhs<float>},
-#define LAWGEN_LAW_F32(ns) LawF32{&lawgen_generated::ns::eval<float>, &lawgen_generated::ns::monitors<float>},
+#define LAWGEN_LAW_F32(ns) \
+  LawF32{&lawgen_generated::ns::eval<float>, &lawgen_generated::ns::monitors<float>, &lawgen_generated::ns::ctrl_init<float>},
 const PlantF32 kPlantsF32[] = {LAWGEN_GENERATED_PLANTS(LAWGEN_PLANT_F32)};
 const LawF32 kLawsF32[] = {LAWGEN_GENERATED_LAWS(LAWGEN_LAW_F32)};
 
@@ -138,6 +140,12 @@ TEST(GeneratedNumeric, LawsMatchGinac) {
       for (size_t i = 0; i < law->ctrl_rhs.size(); ++i) worst.add(xcd[i], xcdf[i], evaluate_float(law->ctrl_rhs[i], at));
       for (size_t i = 0; i < law->monitors.size(); ++i)
         worst.add(mon[i], monf[i], evaluate_float(law->monitors[i].value, at));
+      std::vector<double> c0(xc.size() + 1);
+      std::vector<float> c0f(c0.size());
+      info.ctrl_init(prm.data(), c0.data());
+      kLawsF32[k].ctrl_init(pf.data(), c0f.data());
+      for (size_t i = 0; i < law->ctrl_init_expr.size(); ++i)
+        worst.add(c0[i], c0f[i], evaluate_float(law->ctrl_init_expr[i], at));
     }
     EXPECT_LE(worst.f64, kDoubleBound) << info.name;
     EXPECT_LE(worst.f32, kFloatBound) << info.name;

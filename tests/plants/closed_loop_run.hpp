@@ -12,13 +12,13 @@
 
 #include <Eigen/Core>
 
+#include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/simulate.hpp"
 
 namespace lawgen_test {
 
-// `Registry` is the generated namespace's LawInfo/PlantInfo pair (both registries share types
-// by name but not by identity, so this is a template).
+// `LawInfo` is a generated registry's (each registry defines its own, so this is a template).
 template <class LawInfo>
 struct Run {
   const LawInfo* law = nullptr;
@@ -52,12 +52,13 @@ lawsim::Summary simulate(const Run<LawInfo>& r) {
   const std::vector<double> pp = params_of(plant, plant.num_params, plant.param_names, plant.param_defaults, r.plant_set);
   const std::vector<double> lp = params_of(law, law.num_params, law.param_names, law.param_defaults, r.law_set);
   lawsim::LoopDims dims{plant.num_states, plant.num_inputs, law.num_ctrl_states};
-  auto f = [&](const double* x, const double* u, double* dx) { plant.rhs(x, u, pp.data(), dx); };
-  auto h = [&](const double* x, const double* c, double* u, double* dc) { law.eval(x, c, lp.data(), u, dc); };
+  const lawsim::BoundPlant f{plant.rhs, pp.data()};
+  const lawsim::BoundLaw h{law.eval, lp.data()};
   Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(r.x0.data(), static_cast<Eigen::Index>(r.x0.size()));
-  Eigen::VectorXd c0(law.num_ctrl_states);
-  for (int i = 0; i < law.num_ctrl_states; ++i)
-    c0(i) = r.c0.empty() ? law.ctrl_state_init[i] : r.c0[static_cast<size_t>(i)];
+  Eigen::VectorXd c0 = Eigen::VectorXd::Zero(law.num_ctrl_states);
+  if (r.c0.empty()) law.ctrl_init(lp.data(), c0.data());
+  else
+    for (int i = 0; i < law.num_ctrl_states; ++i) c0(i) = r.c0[static_cast<size_t>(i)];
   if (r.disturbance) {
     auto d = [&](double t, const double* x, double* dx) { r.disturbance(t, x, dx); };
     lawsim::ClosedLoop loop(dims, f, h, d);

@@ -47,13 +47,13 @@ std::vector<double> aircraft_state(const Ic& ic, double eps) {
   return x;
 }
 
-lawgen_test::Run<LawInfo> flat_run(const Ic& ic, double eps, double g) {
+// The controller starts from its generated ctrl_init: the extended thrust at the hover value g.
+lawgen_test::Run<LawInfo> flat_run(const Ic& ic, double eps, double g, const char* law = "pvtol.flat_bs") {
   lawgen_test::Run<LawInfo> r;
-  r.law = &law_named("pvtol.flat_bs");
+  r.law = &law_named(law);
   r.plant_set = {{"eps", eps}, {"g", g}};
   r.law_set = {{"eps", eps}, {"g", g}};
   r.x0 = aircraft_state(ic, eps);
-  r.c0 = {g, 0};  // the extended thrust starts at the hover value
   r.options.t_end = 30;
   return r;
 }
@@ -72,6 +72,41 @@ TEST(PvtolFlat, EveryThesisInitialConditionSettlesWithinThirtySecondsForAnyEpsAn
         EXPECT_LT(s.max_abs_state(4), kHalfPi) << "theta left (-pi/2, pi/2)";
       }
 }
+
+// The sliding-mode designs on the same flat outputs: sign and super-twisting switch, so they run
+// as on hardware, sampled at 1 kHz; the boundary-layer law is continuous and runs under dopri5.
+struct SlidingCase {
+  const char* law;
+  lawsim::Method method;
+};
+
+class PvtolFlatSliding : public ::testing::TestWithParam<SlidingCase> {};
+
+TEST_P(PvtolFlatSliding, EveryThesisInitialConditionSettlesWithinThirtySecondsForAnyEpsAndG) {
+  for (const Ic& ic : kThesisIcs)
+    for (double eps : {0.01, 0.1, 0.5, 1.0})
+      for (double g : {1.0, 9.81}) {
+        auto r = flat_run(ic, eps, g, GetParam().law);
+        r.options.method = GetParam().method;
+        r.options.sample_rate = 1000;
+        const lawsim::Summary s = lawgen_test::simulate(r);
+        SCOPED_TRACE(std::string(GetParam().law) + " fig. " + ic.figure + " eps " + std::to_string(eps) + " g " +
+                     std::to_string(g));
+        EXPECT_TRUE(s.settled) << "final |x| = " << s.final_state_norm;
+        ASSERT_TRUE(s.settling_time.has_value());
+        EXPECT_LT(*s.settling_time, 30.0);
+        EXPECT_LT(s.max_abs_state(4), kHalfPi) << "theta left (-pi/2, pi/2)";
+      }
+}
+
+INSTANTIATE_TEST_SUITE_P(Laws, PvtolFlatSliding,
+                         ::testing::Values(SlidingCase{"pvtol.flat_smc", lawsim::Method::kSampled},
+                                           SlidingCase{"pvtol.flat_smc_bl", lawsim::Method::kDopri5},
+                                           SlidingCase{"pvtol.flat_sta", lawsim::Method::kSampled}),
+                         [](const ::testing::TestParamInfo<SlidingCase>& i) {
+                           std::string n = i.param.law;
+                           return n.substr(n.find('.') + 1);
+                         });
 
 TEST(PvtolFlat, SettlesWithTwentyPercentEpsMismatchBetweenLawAndAircraft) {
   for (const Ic& ic : kThesisIcs)
@@ -140,7 +175,7 @@ TEST(PvtolFlat, StartingAtZeroThrustStaysFinite) {
   // Started on the singular set (ubar(0) = 0, not the hover value) the run stays finite; what it
   // does is reported, not assumed: it either settles or at least does not diverge.
   auto r = flat_run(kThesisIcs[0], 0.1, 9.81);
-  r.c0 = {0, 0};
+  r.c0 = {0, 0};  // instead of ctrl_init's hover thrust
   const lawsim::Summary s = lawgen_test::simulate(r);
   EXPECT_FALSE(s.diverged());
   EXPECT_TRUE(std::isfinite(s.final_state_norm));

@@ -113,5 +113,12 @@ inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* 
   monitor[6] = Scalar(0.5)*x1*x1 + Scalar(0.5)*_tmp0*_tmp0 + Scalar(0.5)*_tmp4*_tmp4 + Scalar(0.5)*_tmp10*_tmp10 + Scalar(0.5)*_tmp18*_tmp18 + Scalar(0.5)*_tmp19*_tmp19;
 }
 
+/// The initial state of the law's own states ctrl for these params.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void ctrl_init(const Scalar* /*params*/, Scalar* /*ctrl*/) {
+}
+
 }  // namespace chain6_bs
 }  // namespace lawgen_generated

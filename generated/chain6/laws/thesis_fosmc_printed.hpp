@@ -60,6 +60,13 @@ inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* 
   monitor[0] = x1*pow(lambda, Scalar(5)) + Scalar(5)*x2*lambda*lambda*lambda*lambda + Scalar(10)*x3*lambda*lambda*lambda + Scalar(10)*x4*lambda*lambda + Scalar(5)*x5*lambda + x6;
 }
 
+/// The initial state of the law's own states ctrl for these params.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void ctrl_init(const Scalar* /*params*/, Scalar* /*ctrl*/) {
+}
+
 /// The design model's state from the state of pvtol (the recipe's coordinate changes); plant_params are pvtol's.
 ///
 /// Total ops: 13

@@ -149,5 +149,15 @@ inline void monitors(const Scalar* state, const Scalar* ctrl, const Scalar* para
   monitor[9] = Scalar(0.5)*y*y + Scalar(0.5)*_tmp8*_tmp8 + Scalar(0.5)*_tmp13*_tmp13 + Scalar(0.5)*_tmp14*_tmp14;
 }
 
+/// The initial state of the law's own states ctrl for these params.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void ctrl_init(const Scalar* params, Scalar* ctrl) {
+  const Scalar g = params[3];
+  ctrl[0] = g;
+  ctrl[1] = Scalar(0);
+}
+
 }  // namespace quadrotor_flat_bs
 }  // namespace lawgen_generated

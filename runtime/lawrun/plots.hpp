@@ -1,0 +1,43 @@
+// The figure sets of the report: per scenario and plot point, the panels the thesis shows
+// (horizontal and vertical displacement and velocity, roll angle and rate, phase portraits, the
+// laws' monitors — sliding surfaces or error coordinates — and the inputs), each law's run by
+// the scenario's plot method overlaid: the true plant's runs solid, the design model's dashed.
+//
+// The gnuplot text lives in a Mustache template (templates/plots/figures.gp.mustache); this
+// file only decides what goes in it. Scripts refer to the CSV files and write the PNGs relative
+// to the output folder, and are run there by gnuplot as a child process.
+//
+// Axis ranges: a diverging run would squash every other trace into a flat line, so each panel's
+// range is fitted to the runs that did not diverge (the diverging ones leave the frame, and say
+// so in the legend); only when all of them diverged is gnuplot left to autoscale.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lawrun/report.hpp"
+
+namespace lawrun {
+
+// gnuplot could not be started or failed.
+class PlotError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlotScript {
+  std::string path;  // relative to the output folder, e.g. "plots/fig4_1_eps0.1_g1.gp"
+  std::string text;
+  PlotSet set;       // the images it draws
+};
+
+// The scripts for every scenario at every plot point of the file, rendered from `template_text`
+// (ReportInput's plots member is not used).
+std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text);
+
+// Runs `gnuplot script` in `working_dir`. Throws PlotError naming the script if gnuplot cannot be
+// started (not installed: the message says so) or exits unsuccessfully.
+void run_gnuplot(const std::string& gnuplot, const std::string& script, const std::string& working_dir);
+
+}  // namespace lawrun

@@ -1,0 +1,505 @@
+#include "lawrun/report.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <filesystem>
+#include <iterator>
+#include <sstream>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "output/atomic_file.hpp"
+#include "output/summary_json.hpp"
+
+namespace lawrun {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double value) { return fmt::format("{:.3g}", value); }
+std::string num(const std::optional<double>& value) { return value ? num(*value) : "—"; }
+
+// "a" or "a–b", at the precision of the tables.
+std::string range(const std::vector<double>& values) {
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  return num(*lo) == num(*hi) ? num(*lo) : fmt::format("{}–{}", num(*lo), num(*hi));
+}
+
+// A Markdown table cell: "|" would end it.
+std::string cell(const std::string& text) {
+  std::string escaped;
+  for (const char ch : text) {
+    if (ch == '|') escaped += '\\';
+    escaped += ch;
+  }
+  return escaped;
+}
+
+std::string model_of(const Registry& registry, const gen::PlantInfo& plant) {
+  return registry.is_design_model(plant) ? "design model" : "true plant";
+}
+
+// The value of the input called `name`, if the law's plant has one.
+std::optional<double> input_value(const gen::PlantInfo& plant, const Eigen::VectorXd& values, const std::string& name) {
+  for (int i = 0; i < plant.num_inputs; ++i) {
+    if (name == plant.input_names[i]) return values[i];
+  }
+  return std::nullopt;
+}
+
+template <class T>
+void append_unique(std::vector<T>& items, const T& item) {
+  if (std::find(items.begin(), items.end(), item) == items.end()) items.push_back(item);
+}
+
+// The input names of the laws' plants: those of the plant with the most inputs first (u1, u2
+// rather than chain6's lone u2 first), then any others in order of appearance.
+std::vector<std::string> input_names(std::vector<const gen::LawInfo*> laws) {
+  std::stable_sort(laws.begin(), laws.end(), [](const gen::LawInfo* a, const gen::LawInfo* b) {
+    return a->plant->num_inputs > b->plant->num_inputs;
+  });
+  std::vector<std::string> names;
+  for (const auto* law : laws) {
+    for (const auto& name : names_of(law->plant->input_names, law->plant->num_inputs)) append_unique(names, name);
+  }
+  return names;
+}
+
+// The runs of one scenario ordered for reading: by law, then method, then sweep point.
+std::vector<std::size_t> runs_of(const ReportInput& in, const Scenario& scenario) {
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < in.runs->size(); ++i) {
+    if ((*in.runs)[i].scenario == &scenario) indices.push_back(i);
+  }
+  const auto position = [](const auto& items, const auto& item) {
+    return std::find(items.begin(), items.end(), item) - items.begin();
+  };
+  std::stable_sort(indices.begin(), indices.end(), [&](std::size_t a, std::size_t b) {
+    const PlannedRun& ra = (*in.runs)[a];
+    const PlannedRun& rb = (*in.runs)[b];
+    return std::make_pair(position(scenario.laws, ra.law), position(scenario.methods, ra.method)) <
+           std::make_pair(position(scenario.laws, rb.law), position(scenario.methods, rb.method));
+  });
+  return indices;
+}
+
+// How a group of runs ended, counted by verdict: "converged in 6 of 6 (settling t = 9.53)".
+std::string tally(const ReportInput& in, const std::vector<std::size_t>& indices) {
+  struct Kind {
+    VerdictKind kind;
+    const char* what;
+    const char* measure;
+  };
+  constexpr Kind kKinds[] = {{VerdictKind::kConverged, "converged", "settling t"},
+                             {VerdictKind::kBounded, "bounded without converging", "final |x|"},
+                             {VerdictKind::kDiverged, "diverged", "t"},
+                             {VerdictKind::kStepSizeCollapsed, "step size collapsed", "t"}};
+  std::vector<std::string> clauses;
+  for (const auto& kind : kKinds) {
+    std::vector<double> values;
+    for (const auto i : indices) {
+      const RunOutcome& o = (*in.outcomes)[i];
+      if (o.verdict.kind != kind.kind) continue;
+      values.push_back(kind.kind == VerdictKind::kBounded ? o.summary.final_state_norm : o.verdict.time.value_or(0.0));
+    }
+    if (!values.empty()) {
+      clauses.push_back(fmt::format("{} in {} of {} ({} = {})", kind.what, values.size(), indices.size(), kind.measure,
+                                    range(values)));
+    }
+  }
+  return join(clauses);
+}
+
+void write_how(std::string& md, const ReportInput& in) {
+  const ScenarioFile& file = *in.file;
+  const auto& run = file.run;
+  auto out = std::back_inserter(md);
+  fmt::format_to(out, "## How the runs were made\n\n");
+
+  std::vector<const gen::PlantInfo*> plants;
+  for (const auto& scenario : file.scenarios) {
+    for (const auto* law : scenario.laws) append_unique(plants, law->plant);
+  }
+  fmt::format_to(out, "- **Models.**");
+  for (const auto* plant : plants) {
+    fmt::format_to(out, " `{}` ({}): {}.", plant->name, model_of(*in.registry, *plant), plant->title);
+  }
+  fmt::format_to(out,
+                 " A law named `<plant>.<law>` runs on that plant; the thesis designs its FOSMC and backstepping "
+                 "laws on the design model and claims them for the aircraft, so both are run.\n");
+  fmt::format_to(out,
+                 "- **Initial conditions.** Each scenario gives its initial condition in the coordinates of one "
+                 "plant (the figure captions' (x1(0), ..., x6(0)) are the states of the design the figures "
+                 "belong to). A run on another plant starts from its image under the generated design map "
+                 "(`plant_state_from_design` or `design_state_from_plant` of a `DesignMapInfo`), evaluated with "
+                 "the true plant's parameters at that sweep point; where several maps connect the two plants, "
+                 "lawrun checks that they agree. Each run's JSON file records its `initial_state`.\n");
+
+  std::vector<std::string> axes;
+  for (const auto& axis : file.sweep) {
+    std::vector<std::string> values;
+    for (const double v : axis.values) values.push_back(num(v));
+    axes.push_back(fmt::format("{} ∈ {{{}}}", axis.name, join(values)));
+  }
+  fmt::format_to(out,
+                 "- **Sweep.** Every scenario runs at {}: each value is set by name in the plant's and in the "
+                 "law's parameter vector (the law's model of the plant is then exact).",
+                 join(axes));
+  for (const auto* plant : plants) {
+    bool depends = false;
+    for (const auto& scenario : file.scenarios) {
+      for (const auto* law : scenario.laws) {
+        if (law->plant != plant) continue;
+        for (const auto& axis : file.sweep) {
+          for (const auto& names : {names_of(law->param_names, law->num_params),
+                                    names_of(plant->param_names, plant->num_params)}) {
+            depends = depends || std::count(names.begin(), names.end(), axis.name) > 0;
+          }
+        }
+      }
+    }
+    if (!depends) {
+      fmt::format_to(out, " Neither `{}` nor its laws have any of the swept parameters.", plant->name);
+    }
+  }
+  fmt::format_to(out, "\n");
+
+  fmt::format_to(out,
+                 "- **Methods.** `dopri5`: the continuous closed loop, adaptive Dormand–Prince 5(4) with rtol = {}, "
+                 "atol = {}, at most {} accepted steps. `sampled N Hz`: the law is evaluated N times per second "
+                 "and its outputs are held in between (zero-order hold, as on hardware), the plant being "
+                 "integrated between samples by the same dopri5. Output rows every {} s; the duration is given "
+                 "per scenario.\n",
+                 run.rtol, run.atol, run.max_steps, run.output_dt);
+  fmt::format_to(out,
+                 "- **Verdicts.** *converged*: the plant state's norm |x| is below {} at the end and has stayed "
+                 "below it since the settling time; *bounded*: the run reached its end without diverging but "
+                 "|x| is not below {} there; *diverged at t*: a value became non-finite or |x| exceeded {}; "
+                 "*step size collapsed at t*: dopri5 stopped before the end, its step size having fallen below "
+                 "roundoff or used up the step limit (h is the mean step over the last output interval). On a "
+                 "sliding-mode law this is the integrator chattering across the switching surface: the sign() "
+                 "term switches within every step, which the error control answers with ever smaller steps — "
+                 "the reason for the sampled runs.\n",
+                 run.settle_threshold, run.settle_threshold, run.divergence_bound);
+  fmt::format_to(out,
+                 "- **Chattering (TV/s).** The total variation of an input, sum_k |u_(k+1) − u_k|, divided "
+                 "by the simulated time: how far the input travels per second. For the sampled runs the sum "
+                 "runs over the law's samples (the values actually held), for dopri5 over the output rows. A "
+                 "smooth input that settles has a small one; a sign() switching at every sample, 2k per sample. "
+                 "(The plotted input of a sampled run is the held value at the output rows, which can alias "
+                 "switching faster than the rows.)\n");
+  fmt::format_to(out,
+                 "- **Roll.** max |θ| over the run (the roll angle: `theta` of pvtol, `x5` of chain6, as the "
+                 "scenario file's `[plants]` says), and the first output row at which θ left (−π/2, π/2), "
+                 "i.e. the aircraft turned on its side.\n\n");
+}
+
+void write_table(std::string& md, const ReportInput& in, const Scenario& scenario) {
+  const auto inputs = input_names(scenario.laws);
+  auto out = std::back_inserter(md);
+  md += "| law | model | sweep | method | verdict | settling t |";
+  for (const auto& name : inputs) fmt::format_to(out, " peak \\|{}\\| |", name);
+  md += " max \\|θ\\| | θ left at |";
+  for (const auto& name : inputs) fmt::format_to(out, " TV({})/s |", name);
+  md += "\n|";
+  for (std::size_t column = 0; column < 8 + 2 * inputs.size(); ++column) md += "---|";
+  md += '\n';
+  for (const auto i : runs_of(in, scenario)) {
+    const PlannedRun& run = (*in.runs)[i];
+    const RunOutcome& o = (*in.outcomes)[i];
+    const gen::PlantInfo& plant = *run.law->plant;
+    fmt::format_to(out, "| `{}` | {} | {} | {} | {} | {} |", run.law->name, plant.name, run.point.text(),
+                   run.method.label(), cell(o.verdict.text), num(o.summary.settling_time));
+    for (const auto& name : inputs) fmt::format_to(out, " {} |", num(input_value(plant, o.summary.peak_abs_input, name)));
+    const std::string left = o.roll_exit_time ? num(*o.roll_exit_time) : (o.roll_left_band ? "between rows" : "no");
+    fmt::format_to(out, " {} | {} |", num(o.max_abs_roll), left);
+    for (const auto& name : inputs) fmt::format_to(out, " {} |", num(input_value(plant, o.variation_rate, name)));
+    md += '\n';
+  }
+  md += '\n';
+}
+
+void write_scenario(std::string& md, const ReportInput& in, const Scenario& scenario) {
+  auto out = std::back_inserter(md);
+  fmt::format_to(out, "### `{}`: {} (thesis figs. {})\n\n", scenario.name, scenario.title, scenario.figures);
+  std::vector<std::string> ic;
+  for (const double v : scenario.ic) ic.push_back(num(v));
+  fmt::format_to(out, "Initial condition, in the coordinates of `{}` ({}): ({}). Duration {} s.", scenario.ic_plant->name,
+                 join(names_of(scenario.ic_plant->state_names, scenario.ic_plant->num_states)), join(ic),
+                 num(scenario.duration));
+  if (scenario.disturbance) {
+    const auto& d = *scenario.disturbance;
+    fmt::format_to(out, " Disturbance: d(t) = {} sin({} t) added to {}' ({}).", num(d.amplitude), num(d.frequency),
+                   d.state, d.description);
+  }
+  if (!scenario.notes.empty()) fmt::format_to(out, " {}", scenario.notes);
+  fmt::format_to(out, "\n\n");
+  if (!scenario.absent_laws.empty()) {
+    std::vector<std::string> absent;
+    for (const auto& name : scenario.absent_laws) absent.push_back(fmt::format("`{}`", name));
+    fmt::format_to(out, "Optional laws not in this registry, skipped: {}.\n\n", join(absent));
+  }
+
+  for (const auto& set : *in.plots) {
+    if (set.scenario != &scenario) continue;
+    fmt::format_to(out, "Plots at {} ({} runs", set.point.text(), scenario.plot_method.label());
+    std::vector<std::string> silent;
+    for (const auto* law : scenario.laws) {
+      if (law->num_monitors == 0) silent.push_back(fmt::format("`{}`", law->name));
+    }
+    if (!silent.empty()) fmt::format_to(out, "; without monitors, so absent from the surface plot: {}", join(silent));
+    fmt::format_to(out, "):\n\n");
+    for (const auto& image : set.images) fmt::format_to(out, "![{}]({})\n", image.title, image.path);
+    md += '\n';
+  }
+  write_table(md, in, scenario);
+}
+
+void write_design(std::string& md, const ReportInput& in, const std::string& design) {
+  std::vector<const Scenario*> scenarios;
+  for (const auto& s : in.file->scenarios) {
+    if (s.design == design) scenarios.push_back(&s);
+  }
+  const std::string& summary = *in.derivation->find(design);
+  const std::string heading = summary.substr(0, summary.find(':'));
+  auto out = std::back_inserter(md);
+  fmt::format_to(out, "## {}\n\n", heading);
+  fmt::format_to(out, "What the derivation report's summary (`{}`) says of this design:\n\n> {}\n\n",
+                 in.derivation->path(), summary);
+
+  std::vector<const gen::LawInfo*> laws;
+  std::vector<const gen::PlantInfo*> plants;
+  for (const auto* s : scenarios) {
+    for (const auto* law : s->laws) {
+      append_unique(laws, law);
+      append_unique(plants, law->plant);
+    }
+  }
+  std::vector<std::string> names;
+  for (const auto* s : scenarios) names.push_back(fmt::format("`{}`", s->name));
+  fmt::format_to(out, "What the runs show (scenarios {}; every sweep point and method):\n\n", join(names));
+  const auto select = [&](auto&& keep) {
+    std::vector<std::size_t> indices;
+    for (std::size_t i = 0; i < in.runs->size(); ++i) {
+      const PlannedRun& run = (*in.runs)[i];
+      if (run.scenario->design == design && keep(run)) indices.push_back(i);
+    }
+    return indices;
+  };
+  for (const auto* plant : plants) {
+    const auto on_plant = select([&](const PlannedRun& r) { return r.law->plant == plant; });
+    const auto converged = std::count_if(on_plant.begin(), on_plant.end(), [&](std::size_t i) {
+      return (*in.outcomes)[i].verdict.kind == VerdictKind::kConverged;
+    });
+    fmt::format_to(out, "- On `{}` ({}): {} of {} runs converged.\n", plant->name, model_of(*in.registry, *plant),
+                   converged, on_plant.size());
+  }
+  for (const auto* law : laws) {
+    const auto& roll_name = law->plant->state_names[in.file->roles(*law->plant).roll[0]];
+    std::vector<MethodSpec> methods;
+    for (const auto* s : scenarios) {
+      for (const auto& m : s->methods) {
+        if (std::count(s->laws.begin(), s->laws.end(), law) > 0) append_unique(methods, m);
+      }
+    }
+    fmt::format_to(out, "- `{}` on `{}`:", law->name, law->plant->name);
+    for (const auto& method : methods) {
+      const auto indices = select([&](const PlannedRun& r) { return r.law == law && r.method == method; });
+      fmt::format_to(out, " {}: {};", method.label(), tally(in, indices));
+    }
+    const auto all = select([&](const PlannedRun& r) { return r.law == law; });
+    const auto left = std::count_if(all.begin(), all.end(), [&](std::size_t i) { return (*in.outcomes)[i].roll_left_band; });
+    fmt::format_to(out, " {} left (−π/2, π/2) in {} of {} runs.\n", roll_name, left, all.size());
+  }
+  md += '\n';
+  for (const auto* s : scenarios) write_scenario(md, in, *s);
+}
+
+std::string cell_code(const RunOutcome& o) {
+  std::string code;
+  switch (o.verdict.kind) {
+    case VerdictKind::kConverged: code = fmt::format("conv@{:.3g}", o.verdict.time.value_or(0.0)); break;
+    case VerdictKind::kBounded: code = "bounded"; break;
+    case VerdictKind::kDiverged: code = fmt::format("div@{:.3g}", o.verdict.time.value_or(0.0)); break;
+    case VerdictKind::kStepSizeCollapsed: code = fmt::format("stall@{:.3g}", o.verdict.time.value_or(0.0)); break;
+  }
+  return o.roll_left_band ? code + "^" : code;
+}
+
+}  // namespace
+
+void write_text_file(const std::string& path, const std::string& text) {
+  lawsim::AtomicFile file(path);
+  if (std::fputs(text.c_str(), file.stream()) < 0) throw std::system_error(errno, std::generic_category(), path);
+  file.commit();
+}
+
+DerivationSummary DerivationSummary::read(const std::string& path) {
+  return parse(read_input_file(path, "the derivation report (--derivation)"), path);
+}
+
+DerivationSummary DerivationSummary::parse(const std::string& text, const std::string& path) {
+  DerivationSummary summary;
+  summary.path_ = path;
+  std::istringstream lines(text);
+  bool inside = false;
+  bool found = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("## ", 0) == 0) {
+      inside = line == "## Summary";
+      found = found || inside;
+      continue;
+    }
+    // "- §3.1 Title: ..." is keyed by "3.1".
+    constexpr std::string_view kBullet = "- §";
+    if (!inside || line.rfind(kBullet, 0) != 0) continue;
+    const std::string section = line.substr(kBullet.size(), line.find(' ', kBullet.size()) - kBullet.size());
+    summary.bullets_[section] = line.substr(2);
+  }
+  if (!found) throw InputError(fmt::format("{}: no \"## Summary\" section", path));
+  return summary;
+}
+
+const std::string* DerivationSummary::find(const std::string& section) const {
+  const auto it = bullets_.find(section);
+  return it == bullets_.end() ? nullptr : &it->second;
+}
+
+void write_run_json(lawsim::JsonWriter& j, const ReportInput& in, std::size_t i) {
+  const PlannedRun& run = (*in.runs)[i];
+  const RunOutcome& o = (*in.outcomes)[i];
+  const gen::LawInfo& law = *run.law;
+  const gen::PlantInfo& plant = *law.plant;
+  const auto states = names_of(plant.state_names, plant.num_states);
+  const auto inputs = names_of(plant.input_names, plant.num_inputs);
+  j.begin_object();
+  j.key("scenario").string(run.scenario->name);
+  j.key("figures").string(run.scenario->figures);
+  j.key("design").string(run.scenario->design);
+  j.key("law").string(law.name);
+  j.key("plant").string(plant.name);
+  j.key("model").string(model_of(*in.registry, plant));
+  j.key("method").string(run.method.label());
+  j.key("sample_rate");
+  if (run.method.method == lawsim::Method::kSampled) {
+    j.number(run.method.sample_rate);
+  } else {
+    j.null();
+  }
+  j.key("t_end").number(run.request.sim.t_end);
+  j.key("sweep").begin_object();
+  for (const auto& [name, value] : run.point.values) j.key(name).number(value);
+  j.end_object();
+  j.key("parameters").begin_object();
+  j.key("plant");
+  lawsim::write_named_values(j, names_of(plant.param_names, plant.num_params), run.request.plant_params);
+  j.key("law");
+  lawsim::write_named_values(j, names_of(law.param_names, law.num_params), run.request.law_params);
+  j.end_object();
+  j.key("initial_state");
+  lawsim::write_named_values(j, states, run.request.x0);
+  j.key("initial_ctrl_state");
+  lawsim::write_named_values(j, names_of(law.ctrl_state_names, law.num_ctrl_states), run.request.c0);
+  j.key("disturbance");
+  if (const auto& d = run.scenario->disturbance) {
+    j.begin_object();
+    j.key("state").string(d->state);
+    j.key("amplitude").number(d->amplitude);
+    j.key("frequency").number(d->frequency);
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("csv").string(run.stem + ".csv");
+  j.key("verdict").begin_object();
+  j.key("kind").string(to_string(o.verdict.kind));
+  j.key("time").number(o.verdict.time);
+  j.key("text").string(o.verdict.text);
+  j.end_object();
+  j.key("metrics").begin_object();
+  j.key("settling_time").number(o.summary.settling_time);
+  j.key("peak_abs_input");
+  lawsim::write_named_values(j, inputs, o.summary.peak_abs_input);
+  j.key("max_abs_roll").number(o.max_abs_roll);
+  j.key("roll_left_band").boolean(o.roll_left_band);
+  j.key("roll_exit_time").number(o.roll_exit_time);
+  j.key("total_variation_per_second");
+  lawsim::write_named_values(j, inputs, o.variation_rate);
+  j.key("last_step").number(o.last_step);
+  j.end_object();
+  j.key("summary");
+  lawsim::write_summary(j, o.summary, states, inputs);
+  j.end_object();
+}
+
+void write_json_files(const ReportInput& in, const std::string& out_dir) {
+  lawsim::JsonWriter all;
+  all.begin_object();
+  all.key("scenario_file").string(in.file->path);
+  all.key("derivation_report").string(in.derivation->path());
+  all.key("runs").begin_array();
+  for (std::size_t i = 0; i < in.runs->size(); ++i) {
+    lawsim::JsonWriter one;
+    write_run_json(one, in, i);
+    write_text_file((fs::path(out_dir) / ((*in.runs)[i].stem + ".json")).string(), one.str() + "\n");
+    write_run_json(all, in, i);
+  }
+  all.end_array();
+  all.end_object();
+  write_text_file((fs::path(out_dir) / "summary.json").string(), all.str() + "\n");
+}
+
+std::string report_markdown(const ReportInput& in) {
+  std::string md;
+  auto out = std::back_inserter(md);
+  fmt::format_to(out, "# The thesis' simulations, rerun: design models and the true aircraft\n\n");
+  fmt::format_to(out,
+                 "Written by lawrun from `{}`: {} runs. Every verdict in this report is measured from those runs "
+                 "(trajectories and JSON summaries under `runs/`, all of them in `summary.json`); the reasons "
+                 "quoted per design are the summary of lawgen's derivation report, `{}`.\n\n",
+                 in.file->path, in.runs->size(), in.derivation->path());
+  write_how(md, in);
+  std::vector<std::string> designs;
+  for (const auto& s : in.file->scenarios) append_unique(designs, s.design);
+  for (const auto& design : designs) write_design(md, in, design);
+  return md;
+}
+
+void print_table(const ReportInput& in, std::FILE* out) {
+  const auto points = in.file->sweep_points();
+  std::size_t scenario_width = 8;
+  std::size_t law_width = 3;
+  std::size_t method_width = 6;
+  std::size_t cell_width = 0;
+  for (std::size_t i = 0; i < in.runs->size(); ++i) {
+    const PlannedRun& run = (*in.runs)[i];
+    scenario_width = std::max(scenario_width, run.scenario->name.size());
+    law_width = std::max(law_width, std::string_view(run.law->name).size());
+    method_width = std::max(method_width, run.method.label().size());
+    cell_width = std::max({cell_width, cell_code((*in.outcomes)[i]).size(), run.point.label().size()});
+  }
+  fmt::print(out, "{:<{}}  {:<{}}  {:<{}}", "scenario", scenario_width, "law", law_width, "method", method_width);
+  for (const auto& point : points) fmt::print(out, "  {:<{}}", point.label(), cell_width);
+  fmt::print(out, "\n");
+  for (const auto& scenario : in.file->scenarios) {
+    const auto indices = runs_of(in, scenario);
+    // runs_of orders by law and method, each group listing the sweep points in order.
+    for (std::size_t g = 0; g < indices.size(); g += points.size()) {
+      const PlannedRun& run = (*in.runs)[indices[g]];
+      fmt::print(out, "{:<{}}  {:<{}}  {:<{}}", scenario.name, scenario_width, run.law->name, law_width,
+                 run.method.label(), method_width);
+      for (std::size_t p = 0; p < points.size(); ++p) {
+        fmt::print(out, "  {:<{}}", cell_code((*in.outcomes)[indices[g + p]]), cell_width);
+      }
+      fmt::print(out, "\n");
+    }
+  }
+  fmt::print(out,
+             "conv@t: converged, settling time t; bounded: did not converge nor diverge; div@t: diverged at t; "
+             "stall@t: step size collapsed at t; ^: the roll angle left (-pi/2, pi/2)\n");
+}
+
+}  // namespace lawrun

@@ -1,0 +1,75 @@
+// What lawrun writes about the runs: a JSON summary per run and for all runs, the Markdown report
+// (verdict tables, and per thesis design what happened and the derivation report's reason), and
+// a compact table for the terminal.
+//
+// Nothing in the report's prose is written by hand about a law: every "converged", "diverged"
+// and the like is counted from the runs' verdicts, and the "why" is the design's sentence of the
+// derivation report's "## Summary" section, read at run time.
+#pragma once
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lawrun/runner.hpp"
+#include "lawrun/scenario.hpp"
+#include "output/json.hpp"
+
+namespace lawrun {
+
+// The "## Summary" section of lawgen's derivation report: one bullet per thesis design,
+// "- §3.1 Adaptive sliding mode control: <what holds and what fails>".
+class DerivationSummary {
+ public:
+  // Throws InputError if the file cannot be read or has no Summary section.
+  static DerivationSummary read(const std::string& path);
+  static DerivationSummary parse(const std::string& text, const std::string& path);
+
+  // The bullet of design `section` ("3.1"), without the "- "; nullptr if there is none.
+  const std::string* find(const std::string& section) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::map<std::string, std::string> bullets_;
+};
+
+// An image of a figure set, as the report links it.
+struct PlotImage {
+  std::string title;
+  std::string path;  // relative to the output folder
+};
+
+// The images of one scenario at one sweep point.
+struct PlotSet {
+  const Scenario* scenario = nullptr;
+  SweepPoint point;
+  std::vector<PlotImage> images;
+};
+
+struct ReportInput {
+  const ScenarioFile* file = nullptr;
+  const Registry* registry = nullptr;
+  const DerivationSummary* derivation = nullptr;
+  const std::vector<PlannedRun>* runs = nullptr;
+  const std::vector<RunOutcome>* outcomes = nullptr;  // parallel to runs
+  const std::vector<PlotSet>* plots = nullptr;
+};
+
+// Writes `text` to `path` atomically (output/atomic_file.hpp). Throws std::system_error.
+void write_text_file(const std::string& path, const std::string& text);
+
+// Writes run i as the next JSON value (an object).
+void write_run_json(lawsim::JsonWriter& json, const ReportInput& in, std::size_t i);
+
+// Writes out_dir/<stem>.json for every run and out_dir/summary.json with all of them.
+void write_json_files(const ReportInput& in, const std::string& out_dir);
+
+// The Markdown report.
+std::string report_markdown(const ReportInput& in);
+
+// A compact verdict table: one line per scenario, law and method, one column per sweep point.
+void print_table(const ReportInput& in, std::FILE* out);
+
+}  // namespace lawrun

@@ -1,0 +1,148 @@
+// lawrun's scenario file: which laws to run from which initial condition, over which parameter
+// sweep, by which methods (examples/pvtol/scenarios.toml documents the format).
+//
+// Parsing checks everything against the generated registry before anything runs: unknown keys,
+// unknown laws or plants, initial conditions of the wrong length, non-finite numbers, parameters
+// no law has. Every problem is a ScenarioError naming the file, the line and the dotted key, so
+// that a bad file is rejected with one clear message and no output.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "law_table.hpp"
+#include "simulation/simulate.hpp"
+
+namespace lawrun {
+
+namespace gen = lawgen_generated;
+
+// Bad input (scenario file, derivation report, templates): the message is complete and names
+// its source; lawrun exits with status 2 before writing anything.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The whole of an input file. Throws InputError "<path>: cannot read <what>".
+std::string read_input_file(const std::string& path, const std::string& what);
+
+// The plants, laws and design maps a scenario file may name: views of a generated registry's
+// lists, so that the tests can pass the real registry or a smaller one.
+struct Registry {
+  std::vector<const gen::PlantInfo*> plants;
+  std::vector<const gen::LawInfo*> laws;
+  std::vector<const gen::DesignMapInfo*> design_maps;
+
+  const gen::PlantInfo* find_plant(std::string_view name) const;
+  const gen::LawInfo* find_law(std::string_view name) const;
+  // Whether some design map has `plant` as its design model (rather than as the true plant).
+  bool is_design_model(const gen::PlantInfo& plant) const;
+};
+
+// The entries of a generated, nullptr-terminated list.
+template <class T>
+std::vector<const T*> until_null(const T* const* list) {
+  std::vector<const T*> items;
+  for (; *list != nullptr; ++list) items.push_back(*list);
+  return items;
+}
+
+// A generated list of names as strings (none when count is 0, where the list may be nullptr).
+std::vector<std::string> names_of(const char* const* names, int count);
+// "a, b, c".
+std::string join(const std::vector<std::string>& items);
+
+// A simulation method as the file spells it: "dopri5" or "sampled:HZ".
+struct MethodSpec {
+  lawsim::Method method = lawsim::Method::kDopri5;  // kDopri5 or kSampled
+  double sample_rate = 0.0;                         // kSampled: samples per second
+
+  std::string label() const;  // for people: "dopri5", "sampled 100 Hz"
+  std::string token() const;  // for file names: "dopri5", "sampled100hz"
+  bool operator==(const MethodSpec& other) const {
+    return method == other.method && sample_rate == other.sample_rate;
+  }
+};
+
+// Which of a plant's states play the parts the thesis' figures show; indices into its state.
+struct PlantRoles {
+  const gen::PlantInfo* plant = nullptr;
+  std::array<int, 2> horizontal{};  // displacement, velocity
+  std::array<int, 2> vertical{};
+  std::array<int, 2> roll{};        // angle, rate; the angle is checked against (-pi/2, pi/2)
+};
+
+struct SweepAxis {
+  std::string name;  // a parameter name, set in the plant's and the law's vectors alike
+  std::vector<double> values;
+};
+
+// One combination of sweep values, in the order of the axes.
+struct SweepPoint {
+  std::vector<std::pair<std::string, double>> values;
+
+  std::string label() const;  // "eps0.1_g1", a folder name; "nominal" without a sweep
+  std::string text() const;   // "eps = 0.1, g = 1"; "nominal parameters" without a sweep
+  bool operator==(const SweepPoint& other) const { return values == other.values; }
+};
+
+// d(t) = amplitude sin(frequency t), added to the derivative of one plant state.
+struct DisturbanceSpec {
+  std::string state;
+  double amplitude = 0.0;
+  double frequency = 0.0;  // rad per unit of time
+  std::string description;
+};
+
+struct Scenario {
+  std::string name;     // [A-Za-z0-9_-]+, a folder name
+  std::string title;
+  std::string figures;  // the thesis' figures it reproduces, e.g. "4.16-4.17"
+  std::string design;   // the thesis' section, e.g. "3.3"; keys the derivation report's summary
+  std::string notes;    // how the initial condition was read, what the thesis leaves open
+  const gen::PlantInfo* ic_plant = nullptr;  // the plant in whose coordinates `ic` is given
+  std::vector<double> ic;
+  std::vector<const gen::LawInfo*> laws;
+  std::vector<std::string> absent_laws;  // optional laws this registry does not have
+  std::vector<MethodSpec> methods;
+  MethodSpec plot_method;
+  double duration = 0.0;
+  std::optional<DisturbanceSpec> disturbance;
+};
+
+struct RunSettings {
+  double duration = 20.0;
+  double output_dt = 0.01;
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  long max_steps = 1'000'000;
+  double settle_threshold = 1e-3;
+  double divergence_bound = 1e4;
+};
+
+struct ScenarioFile {
+  std::string path;
+  RunSettings run;
+  std::vector<SweepAxis> sweep;
+  std::vector<SweepPoint> plot_points;
+  std::vector<PlantRoles> plants;
+  std::vector<Scenario> scenarios;
+
+  // Every combination of the sweep's values, the first axis varying slowest.
+  std::vector<SweepPoint> sweep_points() const;
+  // The roles of a plant that some scenario's law runs on (parsing guarantees they exist).
+  const PlantRoles& roles(const gen::PlantInfo& plant) const;
+};
+
+// Reads and checks a scenario file. Throws InputError.
+ScenarioFile parse_scenario_file(const std::string& path, const Registry& registry);
+// The same for text already read; `path` is used in messages.
+ScenarioFile parse_scenario_text(std::string_view text, const std::string& path, const Registry& registry);
+
+}  // namespace lawrun
