@@ -468,26 +468,21 @@ Law printed_on_plant(const Derivation& d, const Thesis& th, TomlTable& t, const 
   } else {
     t.accept("ctrl_states");
   }
-  TomlTable inputs = t.table("inputs");
-  for (const auto& u : plant.input) {
-    const SourcedText text = inputs.text(u.get_name());
-    const ex e = th.notation.resolve_with(parse_expression(text.text, *th.scope, text.where), rules);
-    require_only(e, allowed, d.param_values, text.where, "the printed law");
-    law.output.push_back(e);
-  }
-  inputs.finish();
-  if (!law.ctrl_state.empty()) {
-    TomlTable rhs = t.table("ctrl_rhs");
-    for (const auto& c : law.ctrl_state) {
-      const SourcedText text = rhs.text(c.get_name());
+  // One printed expression per name of `names`, from table `key`, resolved to plant terms.
+  auto read = [&](const std::string& key, const std::vector<GiNaC::realsymbol>& names, const std::string& what,
+                  std::vector<ex>& into) {
+    TomlTable table = t.table(key);
+    for (const auto& n : names) {
+      const SourcedText text = table.text(n.get_name());
       const ex e = th.notation.resolve_with(parse_expression(text.text, *th.scope, text.where), rules);
-      require_only(e, allowed, d.param_values, text.where, "the printed controller dynamics");
-      law.ctrl_rhs.push_back(e);
+      require_only(e, allowed, d.param_values, text.where, what);
+      into.push_back(e);
     }
-    rhs.finish();
-  } else {
-    t.accept("ctrl_rhs");
-  }
+    table.finish();
+  };
+  read("inputs", plant.input, "the printed law", law.output);
+  if (!law.ctrl_state.empty()) read("ctrl_rhs", law.ctrl_state, "the printed controller dynamics", law.ctrl_rhs);
+  else t.accept("ctrl_rhs");
   t.finish();
   return law;
 }

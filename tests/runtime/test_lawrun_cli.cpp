@@ -12,32 +12,18 @@
 #include <system_error>
 #include <vector>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
 #include "json_parse.hpp"
-
-extern char** environ;
+#include "subprocess.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testproc::read_file;
+using testproc::Result;
 
 void write_file(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -85,25 +71,10 @@ class LawrunCli : public ::testing::Test {
 
   // Runs lawrun on scenarios() into out(), with `extra` arguments.
   Result run(const std::vector<std::string>& extra = {}) {
-    const fs::path out_file = dir_ / ".stdout";
-    const fs::path err_file = dir_ / ".stderr";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     std::vector<std::string> args{LAWRUN_EXE, scenarios().string(), "--out", out().string(), "--derivation",
                                   derivation().string()};
     args.insert(args.end(), extra.begin(), extra.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) throw std::system_error(spawned, std::generic_category(), "posix_spawn");
-    int status = 0;
-    if (waitpid(pid, &status, 0) != pid) throw std::system_error(errno, std::generic_category(), "waitpid");
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_file(out_file), read_file(err_file)};
+    return testproc::run(args, dir_);
   }
 
   // Expects exit status 2, one error line containing `part`, and no output folder.
