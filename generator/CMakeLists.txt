@@ -21,7 +21,12 @@ add_library(lawgen_core STATIC
   laws/sliding_surface.cpp
   laws/reaching_law.cpp
   laws/derivation.cpp
+  laws/step_support.cpp
+  laws/steps_transforms.cpp
+  laws/steps_laws.cpp
+  laws/steps_checks.cpp
   laws/recipe_steps.cpp
+  laws/thesis_comparison.cpp
   laws/recipe.cpp
   transforms/working_system.cpp
   transforms/coordinate_change.cpp

@@ -60,4 +60,8 @@ struct Derivation {
   const GiNaC::ex& quantity(const std::string& key) const;  // throws std::out_of_range listing near keys
 };
 
+// Gives a law on the design model the maps between the true plant's state and the model's,
+// when both are pure coordinate changes (no controller states involved, an inverse known).
+void attach_design_maps(const Derivation& d, Law& law);
+
 }  // namespace lawgen

@@ -1,0 +1,93 @@
+#include "laws/step_support.hpp"
+
+#include "spec/parameters.hpp"
+#include "symbolic/traverse.hpp"
+
+namespace lawgen::steps {
+
+using GiNaC::ex;
+
+std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
+
+emit::SymbolOrder order_of(const StepContext& c) {
+  emit::SymbolOrder o;
+  auto add = [&](const ex& s) {
+    o.order.push_back(s);
+    o.latex.push_back({s, c.scope.latex_of(name_of(s))});
+  };
+  for (const auto& s : c.d.ws.states) add(s);
+  for (const auto& s : c.d.ws.inputs) add(s);
+  for (const auto& [name, s] : symbols_in(GiNaC::lst(c.d.ws.rhs.begin(), c.d.ws.rhs.end())))
+    if (GiNaC::is_a<GiNaC::symbol>(s)) add(s);
+  return o;
+}
+
+std::string tex(const StepContext& c, const ex& e) { return emit::to_latex(e, order_of(c)); }
+std::string tex_name(const StepContext& c, const ex& s) { return c.scope.latex_of(name_of(s)); }
+std::string dot(const std::string& t) { return "\\dot{" + t + "}"; }
+
+ex symbol_named(StepContext& c, const std::string& name, const Location& where) {
+  if (!c.scope.contains(name)) throw SpecError(where, "unknown name '" + name + "'");
+  const ex e = c.scope.lookup(name);
+  if (!GiNaC::is_a<GiNaC::symbol>(e)) throw SpecError(where, "'" + name + "' is not a symbol");
+  return e;
+}
+
+ex declare_or_reuse(StepContext& c, const std::string& name, const Location& where) {
+  if (c.scope.contains(name)) return symbol_named(c, name, where);
+  auto it = c.latex.find(name);
+  return declare_symbol(c.scope, name, where, it == c.latex.end() ? "" : it->second);
+}
+
+std::vector<ex> symbols_list(StepContext& c, TomlTable& t, const std::string& key, bool declare) {
+  std::vector<ex> out;
+  for (const auto& n : t.strings(key)) out.push_back(declare ? declare_or_reuse(c, n, t.where(key)) : symbol_named(c, n, t.where(key)));
+  return out;
+}
+
+ex state_named(StepContext& c, const std::string& name, const Location& where) {
+  const ex s = symbol_named(c, name, where);
+  if (c.d.ws.index_of(s) < 0) throw SpecError(where, "'" + name + "' is not a state of the working system here");
+  return s;
+}
+
+std::vector<ex> gain_list(StepContext& c, TomlTable& t, const std::string& key) {
+  std::vector<ex> out;
+  size_t i = 0;
+  for (const auto& g : t.strings(key)) {
+    Location w = t.where(key);
+    w.key += "[" + std::to_string(i++) + "]";
+    out.push_back(step_expression(c, {g, w}));
+  }
+  return out;
+}
+
+void record_rhs(StepContext& c, const std::string& step, StepRecord& r) {
+  for (size_t i = 0; i < c.d.ws.states.size(); ++i) {
+    c.d.record(step + ".rhs." + name_of(c.d.ws.states[i]), c.d.ws.rhs[i]);
+    r.math.push_back(dot(tex_name(c, c.d.ws.states[i])) + " = " + tex(c, c.d.ws.rhs[i]));
+  }
+}
+
+void require_closed_loop(StepContext& c, TomlTable& t) {
+  if (!c.d.ws.inputs.empty()) {
+    std::string names;
+    for (const auto& u : c.d.ws.inputs) names += (names.empty() ? "" : ", ") + name_of(u);
+    throw SpecError(t.where(), "needs every input chosen first (still free: " + names + ")");
+  }
+}
+
+void export_name(StepContext& c, const std::string& name, const ex& value, const Location& where) {
+  if (c.scope.contains(name)) throw SpecError(where, "'" + name + "' is declared twice");
+  c.scope.define(name, value);
+}
+
+// A monitor's name, prefixed with its step's when an earlier step took the plain one (two
+// backstepping steps on two chains each have an e1).
+std::string monitor_name(const StepContext& c, const std::string& step, const std::string& name) {
+  for (const auto& m : c.d.monitors)
+    if (m.name == name) return step + "_" + name;
+  return name;
+}
+
+}  // namespace lawgen::steps

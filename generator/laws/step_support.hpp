@@ -1,0 +1,48 @@
+// What the step kinds of recipe_steps.cpp share: reading symbols, gains and states from a step's
+// table, printing for the step record, and the step functions themselves (one file per theme:
+// steps_transforms.cpp, steps_laws.cpp, steps_checks.cpp). Internal to the recipe loader.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "emit/math_printer.hpp"
+#include "laws/recipe_steps.hpp"
+
+namespace lawgen::steps {
+
+std::string name_of(const GiNaC::ex& s);
+emit::SymbolOrder order_of(const StepContext& c);
+std::string tex(const StepContext& c, const GiNaC::ex& e);   // LaTeX in the working system's order
+std::string tex_name(const StepContext& c, const GiNaC::ex& s);
+std::string dot(const std::string& tex);
+GiNaC::ex symbol_named(StepContext& c, const std::string& name, const Location& where);
+GiNaC::ex declare_or_reuse(StepContext& c, const std::string& name, const Location& where);
+std::vector<GiNaC::ex> symbols_list(StepContext& c, TomlTable& t, const std::string& key, bool declare);
+GiNaC::ex state_named(StepContext& c, const std::string& name, const Location& where);
+std::vector<GiNaC::ex> gain_list(StepContext& c, TomlTable& t, const std::string& key);
+void record_rhs(StepContext& c, const std::string& step, StepRecord& r);
+void require_closed_loop(StepContext& c, TomlTable& t);
+void export_name(StepContext& c, const std::string& name, const GiNaC::ex& value, const Location& where);
+// A monitor's name, prefixed with its step's when an earlier step took the plain one.
+std::string monitor_name(const StepContext& c, const std::string& step, const std::string& name);
+
+// The step kinds (recipe_steps.hpp documents their tables).
+void coordinates(StepContext& c, TomlTable& t, StepRecord& r);
+void inputs(StepContext& c, TomlTable& t, StepRecord& r);
+void extend(StepContext& c, TomlTable& t, StepRecord& r);
+void linearize(StepContext& c, TomlTable& t, StepRecord& r);
+void realize_step(StepContext& c, TomlTable& t, StepRecord& r);
+void surface(StepContext& c, TomlTable& t, StepRecord& r);
+void sliding_mode(StepContext& c, TomlTable& t, StepRecord& r);
+void backstepping(StepContext& c, TomlTable& t, StepRecord& r);
+void design_model(StepContext& c, TomlTable& t, StepRecord& r);
+void define(StepContext& c, TomlTable& t, StepRecord& r);
+void controller_state(StepContext& c, TomlTable& t, StepRecord& r);
+void lyapunov(StepContext& c, TomlTable& t, StepRecord& r);
+void zero_dynamics_step(StepContext& c, TomlTable& t, StepRecord& r);
+void lagrangian(StepContext& c, TomlTable& t, StepRecord& r);
+
+}  // namespace lawgen::steps
