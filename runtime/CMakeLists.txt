@@ -33,6 +33,7 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
     lawrun/scenario.cpp
     lawrun/metrics.cpp
     lawrun/runner.cpp
+    lawrun/derivation_summary.cpp
     lawrun/report.cpp
     lawrun/plots.cpp)
   target_include_directories(lawrun_lib PUBLIC ${LAWGEN_GENERATED_DIR})
