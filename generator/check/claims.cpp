@@ -20,8 +20,6 @@ std::string verdict_name(Verdict v) {
 
 namespace {
 
-std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
-
 // Substitutes `rules` until nothing changes (definitions may refer to each other); at most
 // `rounds` times, which bounds the depth of a chain of definitions.
 ex fixed_point(const ex& e, const GiNaC::exmap& rules, int rounds = 64) {
@@ -39,9 +37,9 @@ ex fixed_point(const ex& e, const GiNaC::exmap& rules, int rounds = 64) {
 ex ThesisNotation::resolve(const ex& e, const std::set<std::string>& free) const {
   GiNaC::exmap rules;
   for (const auto& [sym, value] : meaning)
-    if (!free.count(name_of(sym))) rules[sym] = value;
+    if (!free.count(symbol_name(sym))) rules[sym] = value;
   for (const auto& [sym, value] : bound)
-    if (!free.count(name_of(sym))) rules[sym] = value;
+    if (!free.count(symbol_name(sym))) rules[sym] = value;
   return substitute(fixed_point(e, rules), fixed);
 }
 
@@ -56,7 +54,7 @@ ex ThesisNotation::in_thesis_terms(const ex& e, const std::set<std::string>& fre
   // derived values are again in derived coordinates: alternate until only thesis symbols remain.
   GiNaC::exmap rules = display;
   for (const auto& [sym, value] : bound)
-    if (!free.count(name_of(sym))) rules[sym] = value;
+    if (!free.count(symbol_name(sym))) rules[sym] = value;
   return substitute(fixed_point(e, rules), fixed);
 }
 

@@ -22,8 +22,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
-
 // --- the model a recipe starts from ------------------------------------------------------------
 
 const Plant& start_model(Project& project, TomlTable& t) {
@@ -110,7 +108,7 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
   std::string offset;
   for (size_t i = 0; i < states.size(); ++i) {
     const ex v = canonical_simplify(substitute(field[i], origin));
-    if (!v.is_zero()) offset += (offset.empty() ? "" : ", ") + name_of(states[i]) + "' = " + emit::to_text(v);
+    if (!v.is_zero()) offset += (offset.empty() ? "" : ", ") + symbol_name(states[i]) + "' = " + emit::to_text(v);
   }
   if (!offset.empty()) {
     c.holds = false;
@@ -149,12 +147,12 @@ Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
       int found = -1;
       for (size_t i = 0; i < w.states.size(); ++i)
         if (w.in_plant_terms(w.states[i]).is_equal(c)) found = static_cast<int>(i);
-      if (found < 0) throw DerivationError("controller state '" + name_of(c) + "' is not a coordinate of the design");
+      if (found < 0) throw DerivationError("controller state '" + symbol_name(c) + "' is not a coordinate of the design");
       rhs = w.rhs[static_cast<size_t>(found)];
     }
     law.ctrl_state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(c));
     law.ctrl_rhs.push_back(w.in_plant_terms(rhs));
-    const ex init = d.ctrl_init.count(name_of(c)) ? d.ctrl_init.at(name_of(c)) : ex(0);
+    const ex init = d.ctrl_init.count(symbol_name(c)) ? d.ctrl_init.at(symbol_name(c)) : ex(0);
     law.ctrl_init_expr.push_back(init);
     law.ctrl_init.push_back(GiNaC::ex_to<GiNaC::numeric>(substitute(init, d.param_values).evalf()).to_double());
   }
@@ -170,7 +168,7 @@ Law derived_on_design(const Derivation& d, const Law& base) {
   const WorkingSystem& w = d.ws;
   for (const auto& u : d.design_inputs) {
     auto it = w.realized.find(u);
-    if (it == w.realized.end()) throw DerivationError("the design model's input '" + name_of(u) + "' is never chosen");
+    if (it == w.realized.end()) throw DerivationError("the design model's input '" + symbol_name(u) + "' is never chosen");
     law.output.push_back(substitute(it->second, d.to_design));
   }
   for (const auto& c : w.ctrl_states) {
@@ -252,13 +250,13 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
     const ex v = substitute(e, d.param_values).evalf();
     if (!GiNaC::is_a<GiNaC::numeric>(v)) throw SpecError(text.where, "must depend on parameters only");
     bool found = false;
-    for (const auto& c : d.ws.ctrl_states) found = found || name_of(c) == name;
+    for (const auto& c : d.ws.ctrl_states) found = found || symbol_name(c) == name;
     if (!found) throw SpecError(text.where, "'" + name + "' is not a controller state of this design");
     d.ctrl_init[name] = e;
   }
   if (emits && !d.ws.inputs.empty()) {
     std::string names;
-    for (const auto& u : d.ws.inputs) names += (names.empty() ? "" : ", ") + name_of(u);
+    for (const auto& u : d.ws.inputs) names += (names.empty() ? "" : ", ") + symbol_name(u);
     throw SpecError(root.where("step"), "the derivation leaves inputs free: " + names);
   }
   base.params = d.params;

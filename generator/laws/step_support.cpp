@@ -7,13 +7,12 @@ namespace lawgen::steps {
 
 using GiNaC::ex;
 
-std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
 
 emit::SymbolOrder order_of(const StepContext& c) {
   emit::SymbolOrder o;
   auto add = [&](const ex& s) {
     o.order.push_back(s);
-    o.latex.push_back({s, c.scope.latex_of(name_of(s))});
+    o.latex.push_back({s, c.scope.latex_of(symbol_name(s))});
   };
   for (const auto& s : c.d.ws.states) add(s);
   for (const auto& s : c.d.ws.inputs) add(s);
@@ -23,7 +22,7 @@ emit::SymbolOrder order_of(const StepContext& c) {
 }
 
 std::string tex(const StepContext& c, const ex& e) { return emit::to_latex(e, order_of(c)); }
-std::string tex_name(const StepContext& c, const ex& s) { return c.scope.latex_of(name_of(s)); }
+std::string tex_name(const StepContext& c, const ex& s) { return c.scope.latex_of(symbol_name(s)); }
 std::string dot(const std::string& t) { return "\\dot{" + t + "}"; }
 
 ex symbol_named(StepContext& c, const std::string& name, const Location& where) {
@@ -64,7 +63,7 @@ std::vector<ex> gain_list(StepContext& c, TomlTable& t, const std::string& key) 
 
 void record_rhs(StepContext& c, const std::string& step, StepRecord& r) {
   for (size_t i = 0; i < c.d.ws.states.size(); ++i) {
-    c.d.record(step + ".rhs." + name_of(c.d.ws.states[i]), c.d.ws.rhs[i]);
+    c.d.record(step + ".rhs." + symbol_name(c.d.ws.states[i]), c.d.ws.rhs[i]);
     r.math.push_back(dot(tex_name(c, c.d.ws.states[i])) + " = " + tex(c, c.d.ws.rhs[i]));
   }
 }
@@ -72,7 +71,7 @@ void record_rhs(StepContext& c, const std::string& step, StepRecord& r) {
 void require_closed_loop(StepContext& c, TomlTable& t) {
   if (!c.d.ws.inputs.empty()) {
     std::string names;
-    for (const auto& u : c.d.ws.inputs) names += (names.empty() ? "" : ", ") + name_of(u);
+    for (const auto& u : c.d.ws.inputs) names += (names.empty() ? "" : ", ") + symbol_name(u);
     throw SpecError(t.where(), "needs every input chosen first (still free: " + names + ")");
   }
 }

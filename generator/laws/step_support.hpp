@@ -10,10 +10,10 @@
 
 #include "emit/math_printer.hpp"
 #include "laws/recipe_steps.hpp"
+#include "symbolic/traverse.hpp"
 
 namespace lawgen::steps {
 
-std::string name_of(const GiNaC::ex& s);
 emit::SymbolOrder order_of(const StepContext& c);
 std::string tex(const StepContext& c, const GiNaC::ex& e);   // LaTeX in the working system's order
 std::string tex_name(const StepContext& c, const GiNaC::ex& s);

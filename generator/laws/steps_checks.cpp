@@ -30,14 +30,14 @@ void controller_state(StepContext& c, TomlTable& t, StepRecord& r) {
   const std::vector<ex> states = symbols_list(c, t, "states", true);
   TomlTable rhs = t.table("rhs");
   std::vector<ex> values;
-  for (const auto& s : states) values.push_back(step_expression(c, rhs.text(name_of(s))));
+  for (const auto& s : states) values.push_back(step_expression(c, rhs.text(symbol_name(s))));
   rhs.finish();
   for (size_t i = 0; i < states.size(); ++i) {
     c.d.ws.states.push_back(states[i]);
     c.d.ws.rhs.push_back(values[i]);
     c.d.ws.to_plant[states[i]] = states[i];
     c.d.ws.ctrl_states.push_back(states[i]);
-    c.d.record(r.name + ".rhs." + name_of(states[i]), values[i]);
+    c.d.record(r.name + ".rhs." + symbol_name(states[i]), values[i]);
     r.math.push_back(dot(tex_name(c, states[i])) + " = " + tex(c, values[i]));
   }
 }
@@ -62,7 +62,7 @@ void zero_dynamics_step(StepContext& c, TomlTable& t, StepRecord& r) {
   for (const auto& n : t.strings("held")) held.push_back(state_named(c, n, t.where("held")));
   const ZeroDynamics z = zero_dynamics(c.d.ws.states, c.d.ws.rhs, held, c.d.param_values);
   for (size_t i = 0; i < z.states.size(); ++i) {
-    c.d.record(r.name + ".rhs." + name_of(z.states[i]), z.rhs[i]);
+    c.d.record(r.name + ".rhs." + symbol_name(z.states[i]), z.rhs[i]);
     r.math.push_back(dot(tex_name(c, z.states[i])) + " = " + tex(c, z.rhs[i]));
   }
   c.d.zero_dynamics[r.name] = z.stability;

@@ -73,7 +73,7 @@ void realize_step(StepContext& c, TomlTable& t, StepRecord& r) {
   }
   c.d.realizations[r.name] = res;
   for (size_t j = 0; j < res.solution.size(); ++j) {
-    c.d.record(r.name + ".solution." + name_of(unknowns[j]), res.solution[j]);
+    c.d.record(r.name + ".solution." + symbol_name(unknowns[j]), res.solution[j]);
     r.math.push_back(tex_name(c, unknowns[j]) + " = " + tex(c, res.solution[j]) +
                      (res.realizable ? "" : "\\quad\\text{(least squares)}"));
   }
@@ -174,7 +174,7 @@ void sliding_mode(StepContext& c, TomlTable& t, StepRecord& r) {
     throw SpecError(t.where("input"), e.what());
   }
   if (!res.realizable || !res.unique)
-    throw SpecError(t.where("input"), "the input '" + name_of(input) + "' cannot impose the reaching law: " + res.explanation);
+    throw SpecError(t.where("input"), "the input '" + symbol_name(input) + "' cannot impose the reaching law: " + res.explanation);
   c.d.realizations[r.name] = res;
   c.d.record(r.name + ".s", s.s);
   c.d.record(r.name + ".s_dot", s.s_dot);
@@ -262,7 +262,7 @@ void backstepping(StepContext& c, TomlTable& t, StepRecord& r) {
                      std::to_string(i) + "},\\quad \\alpha_{" + std::to_string(i + 1) + "} = " +
                      tex(c, d.virtual_control[i].expand()));
   r.math.push_back("\\dot{e} = A_e e,\\quad V = \\tfrac12 \\sum_i e_i^2,\\quad \\dot V = -\\sum_i c_i e_i^2");
-  r.notes.push_back("The last virtual control is the law for " + name_of(input) +
+  r.notes.push_back("The last virtual control is the law for " + symbol_name(input) +
                     ". Closed-loop error dynamics: " + check.error_dynamics.how() + "; V' identity: " +
                     check.lyapunov_rate.how() + ".");
 }
@@ -284,11 +284,11 @@ void design_model(StepContext& c, TomlTable& t, StepRecord& r) {
     Scope& scope = c.project.scopes.back();
     GiNaC::exmap rename;
     for (const auto& s : w.states) {
-      p.state.push_back(scope.declare(name_of(s), c.scope.latex_of(name_of(s))));
+      p.state.push_back(scope.declare(symbol_name(s), c.scope.latex_of(symbol_name(s))));
       rename[s] = p.state.back();
     }
     for (const auto& u : w.inputs) {
-      p.input.push_back(scope.declare(name_of(u), c.scope.latex_of(name_of(u))));
+      p.input.push_back(scope.declare(symbol_name(u), c.scope.latex_of(symbol_name(u))));
       rename[u] = p.input.back();
     }
     for (const auto& e : w.rhs) p.rhs.push_back(substitute(e, rename));
@@ -307,7 +307,7 @@ void design_model(StepContext& c, TomlTable& t, StepRecord& r) {
     throw SpecError(t.where("model"), "design model '" + name + "' exists with other dimensions");
   c.d.to_design.clear();
   for (size_t i = 0; i < w.states.size(); ++i) {
-    if (existing->state[i].get_name() != name_of(w.states[i]))
+    if (existing->state[i].get_name() != symbol_name(w.states[i]))
       throw SpecError(t.where("model"), "design model '" + name + "' names its states differently");
     c.d.to_design[w.states[i]] = existing->state[i];
   }

@@ -27,7 +27,7 @@ void coordinates(StepContext& c, TomlTable& t, StepRecord& r) {
   // The inverse is read before the new symbols exist where they reuse current names.
   for (const auto& n : names) ch.new_states.push_back(declare_or_reuse(c, n, t.where("states")));
   for (const auto& n : names) ch.definition.push_back(step_expression(c, def.text(n)));
-  for (const auto& s : c.d.ws.states) ch.inverse[s] = step_expression(c, inv.text(name_of(s)));
+  for (const auto& s : c.d.ws.states) ch.inverse[s] = step_expression(c, inv.text(symbol_name(s)));
   def.finish();
   inv.finish();
   CoordinateChangeResult res;
@@ -93,9 +93,9 @@ void extend(StepContext& c, TomlTable& t, StepRecord& r) {
     throw SpecError(t.where(), x.what());
   }
   record_rhs(c, r.name, r);
-  r.notes.push_back("Dynamic extension: " + name_of(e.input) + " becomes a state of the controller, " +
+  r.notes.push_back("Dynamic extension: " + symbol_name(e.input) + " becomes a state of the controller, " +
                     std::to_string(e.derivatives.size() + 1) + " integrator(s) in front of the new input " +
-                    name_of(e.new_input) + ".");
+                    symbol_name(e.new_input) + ".");
 }
 
 // --- linearize ---------------------------------------------------------------------------------
@@ -154,7 +154,7 @@ void linearize(StepContext& c, TomlTable& t, StepRecord& r) {
     for (size_t j = 0; j < w.inputs.size(); ++j) {
       bool zero = true;
       for (size_t k = 0; k < outputs.size(); ++k) zero = zero && st.decoupling(static_cast<unsigned>(k), static_cast<unsigned>(j)).is_zero();
-      if (zero) zero_cols += (zero_cols.empty() ? "" : ", ") + name_of(w.inputs[j]);
+      if (zero) zero_cols += (zero_cols.empty() ? "" : ", ") + symbol_name(w.inputs[j]);
     }
     throw SpecError(t.where("outputs"), "the decoupling matrix of these outputs is singular (relative degrees " + degrees +
                                             (zero_cols.empty() ? "" : "; no output sees " + zero_cols + " at its relative degree") +
@@ -170,7 +170,7 @@ void linearize(StepContext& c, TomlTable& t, StepRecord& r) {
   std::vector<RequestedEquation> eqs;
   for (size_t k = 0; k < outputs.size(); ++k)
     eqs.push_back({w.derivative(st.lie[k][static_cast<size_t>(st.relative_degree[k]) - 1]), new_inputs[k],
-                   "y" + std::to_string(k + 1) + "^(" + std::to_string(st.relative_degree[k]) + ") = " + name_of(new_inputs[k])});
+                   "y" + std::to_string(k + 1) + "^(" + std::to_string(st.relative_degree[k]) + ") = " + symbol_name(new_inputs[k])});
   const std::vector<ex> old_inputs = w.inputs;
   Realization res = realize(eqs, old_inputs);
   if (!res.realizable || !res.unique) throw SpecError(t.where(), "cannot linearize: " + res.explanation);
@@ -187,9 +187,9 @@ void linearize(StepContext& c, TomlTable& t, StepRecord& r) {
     const ex x = symbol_named(c, t.string("regularize"), t.where("regularize"));
     const ex delta = step_expression(c, t.text("delta"));
     for (auto& s : res.solution) s = regularize(s, x, delta);
-    r.notes.push_back("Singular where det A = " + emit::to_text(st.determinant) + " = 0; every denominator in " + name_of(x) +
-                      " is shifted to " + name_of(x) + " + " + emit::to_text(delta) + "*sign_nz(" + name_of(x) +
-                      "), finite everywhere and exact where |" + name_of(x) + "| >> " + emit::to_text(delta) + ".");
+    r.notes.push_back("Singular where det A = " + emit::to_text(st.determinant) + " = 0; every denominator in " + symbol_name(x) +
+                      " is shifted to " + symbol_name(x) + " + " + emit::to_text(delta) + "*sign_nz(" + symbol_name(x) +
+                      "), finite everywhere and exact where |" + symbol_name(x) + "| >> " + emit::to_text(delta) + ".");
   } else {
     t.accept("regularize");
     t.accept("delta");
@@ -210,7 +210,7 @@ void linearize(StepContext& c, TomlTable& t, StepRecord& r) {
       const ex z = declare_or_reuse(c, chain_names[k][static_cast<size_t>(m)], t.where("chains"));
       next.states.push_back(z);
       next.to_plant[z] = w.in_plant_terms(st.lie[k][static_cast<size_t>(m)]);
-      c.d.record(r.name + ".define." + name_of(z), st.lie[k][static_cast<size_t>(m)]);
+      c.d.record(r.name + ".define." + symbol_name(z), st.lie[k][static_cast<size_t>(m)]);
       r.math.push_back(tex_name(c, z) + " = " + tex(c, st.lie[k][static_cast<size_t>(m)]));
     }
     for (int m = 0; m + 1 < st.relative_degree[k]; ++m) next.rhs.push_back(next.states[next.states.size() - static_cast<size_t>(st.relative_degree[k]) + static_cast<size_t>(m) + 1]);

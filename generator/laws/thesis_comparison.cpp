@@ -16,8 +16,6 @@ using GiNaC::ex;
 
 namespace {
 
-std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
-
 std::set<std::string> free_set(TomlTable& c) {
   std::set<std::string> f;
   if (c.has("free"))
@@ -198,13 +196,13 @@ void finish_order(Thesis& th, const Derivation& d) {
   std::set<std::string> seen;
   std::vector<ex> order;
   auto push = [&](const ex& s) {
-    if (seen.insert(name_of(s)).second) order.push_back(s);
+    if (seen.insert(symbol_name(s)).second) order.push_back(s);
   };
   for (const auto& s : d.at_snapshot.states) push(s);
   for (const auto& s : o.order) push(s);
   for (const auto& s : th.symbols) push(s);
   o.order = order;
-  for (const auto& s : o.order) o.latex.push_back({s, th.scope->latex_of(name_of(s))});
+  for (const auto& s : o.order) o.latex.push_back({s, th.scope->latex_of(symbol_name(s))});
 }
 
 
@@ -240,7 +238,7 @@ Law printed_on_design(const Derivation& d, const Thesis& th, TomlTable& t, const
   Law law = base;
   law.plant = d.design_model;
   for (const auto& u : d.design_inputs) {
-    const SourcedText text = t.text(name_of(u));
+    const SourcedText text = t.text(symbol_name(u));
     const ex e = th.notation.resolve_with(parse_expression(text.text, *th.scope, text.where), th.printed);
     const ex out = substitute(e, d.to_design);
     require_only(out, d.design_model->state_ex(), d.param_values, text.where, "the printed law");

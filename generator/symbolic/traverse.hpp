@@ -11,6 +11,9 @@
 
 namespace lawgen {
 
+// The name of a symbol (`s` must be one).
+inline std::string symbol_name(const GiNaC::ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
+
 // Calls `visit` once on every distinct subexpression of `e` (children before parents).
 void for_each_node(const GiNaC::ex& e, const std::function<void(const GiNaC::ex&)>& visit);
 

@@ -10,17 +10,13 @@ namespace lawgen {
 
 using GiNaC::ex;
 
-namespace {
-std::string name_of(const ex& s) { return GiNaC::ex_to<GiNaC::symbol>(s).get_name(); }
-}  // namespace
-
 InputChangeResult change_inputs(WorkingSystem& w, const InputChange& c) {
   // Rows in the order of the working system's inputs: an exmap iterates in GiNaC's run-dependent
   // order, which would flip the determinant's sign from run to run.
   for (const auto& [u, value] : c.definition) {
     bool free = false;
     for (const auto& i : w.inputs) free = free || i.is_equal(u);
-    if (!free) throw std::invalid_argument("input change: '" + name_of(u) + "' is not a free input");
+    if (!free) throw std::invalid_argument("input change: '" + symbol_name(u) + "' is not a free input");
   }
   std::vector<ex> replaced;
   for (const auto& i : w.inputs)
@@ -45,7 +41,7 @@ InputChangeResult change_inputs(WorkingSystem& w, const InputChange& c) {
 void extend_dynamically(WorkingSystem& w, const DynamicExtension& e) {
   bool free = false;
   for (const auto& i : w.inputs) free = free || i.is_equal(e.input);
-  if (!free) throw std::invalid_argument("dynamic extension: '" + name_of(e.input) + "' is not a free input");
+  if (!free) throw std::invalid_argument("dynamic extension: '" + symbol_name(e.input) + "' is not a free input");
   w.inputs.erase(std::remove_if(w.inputs.begin(), w.inputs.end(), [&](const ex& i) { return i.is_equal(e.input); }),
                  w.inputs.end());
   std::vector<ex> chain{e.input};
