@@ -25,6 +25,8 @@ add_library(lawgen_core STATIC
   laws/steps_transforms.cpp
   laws/steps_laws.cpp
   laws/steps_checks.cpp
+  laws/steps_adaptive.cpp
+  laws/adaptive.cpp
   laws/recipe_steps.cpp
   laws/thesis_comparison.cpp
   laws/recipe.cpp

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "check/claims.hpp"
@@ -36,6 +37,16 @@ struct LawCheck {
   std::string detail;
 };
 
+// An unknown constant of the true plant (step kind `unknown`). From that step on the design works
+// on the plant with `estimate` in place of `unknown` (certainty equivalence); an `adaptive` step
+// must then give the estimate its dynamics.
+struct Uncertainty {
+  GiNaC::ex unknown, estimate;
+  std::vector<std::pair<GiNaC::ex, GiNaC::ex>> true_inputs;  // plant input -> what the true plant receives
+  std::string step;       // the step that declared it
+  bool adapted = false;   // an adaptive step has made the estimate a controller state
+};
+
 struct Derivation {
   WorkingSystem ws;
   std::map<std::string, GiNaC::ex> ledger;  // "bs.alpha3" -> expression in working states
@@ -50,6 +61,11 @@ struct Derivation {
   GiNaC::exmap to_design;
   std::vector<GiNaC::ex> design_inputs;  // the working inputs at the snapshot
   WorkingSystem at_snapshot;             // the working system when the snapshot was taken
+
+  std::optional<Uncertainty> uncertainty;
+  // sign_nz(x) -> 0 for every x a linearize step shifted away from its singular value: the law
+  // without the shifts, the one whose identities hold exactly.
+  GiNaC::exmap unshift;
 
   std::vector<NamedExpr> monitors;       // in working states
   std::vector<Parameter> params;         // the recipe's own (gains)

@@ -140,18 +140,12 @@ Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
   const WorkingSystem& w = d.ws;
   for (const auto& u : w.plant_inputs) law.output.push_back(w.in_plant_terms(u));
   for (const auto& c : w.ctrl_states) {
-    ex rhs;
-    if (auto it = w.ctrl_dynamics.find(c); it != w.ctrl_dynamics.end()) {
-      rhs = it->second;
-    } else {
-      int found = -1;
-      for (size_t i = 0; i < w.states.size(); ++i)
-        if (w.in_plant_terms(w.states[i]).is_equal(c)) found = static_cast<int>(i);
-      if (found < 0) throw DerivationError("controller state '" + symbol_name(c) + "' is not a coordinate of the design");
-      rhs = w.rhs[static_cast<size_t>(found)];
-    }
     law.ctrl_state.push_back(GiNaC::ex_to<GiNaC::realsymbol>(c));
-    law.ctrl_rhs.push_back(w.in_plant_terms(rhs));
+    try {
+      law.ctrl_rhs.push_back(w.ctrl_rhs_in_plant_terms(c));
+    } catch (const std::invalid_argument& e) {
+      throw DerivationError(e.what());
+    }
     const ex init = d.ctrl_init.count(symbol_name(c)) ? d.ctrl_init.at(symbol_name(c)) : ex(0);
     law.ctrl_init_expr.push_back(init);
     law.ctrl_init.push_back(GiNaC::ex_to<GiNaC::numeric>(substitute(init, d.param_values).evalf()).to_double());
@@ -254,6 +248,9 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
     if (!found) throw SpecError(text.where, "'" + name + "' is not a controller state of this design");
     d.ctrl_init[name] = e;
   }
+  if (d.uncertainty && !d.uncertainty->adapted)
+    throw SpecError(root.where("step"), "the unknown '" + symbol_name(d.uncertainty->unknown) + "' (step '" +
+                                            d.uncertainty->step + "') is never adapted: add a step of kind \"adaptive\"");
   if (emits && !d.ws.inputs.empty()) {
     std::string names;
     for (const auto& u : d.ws.inputs) names += (names.empty() ? "" : ", ") + symbol_name(u);

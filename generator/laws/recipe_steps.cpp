@@ -41,13 +41,17 @@ void run_step(StepContext& c, TomlTable& t) {
       {"backstepping", backstepping}, {"design_model", design_model},
       {"define", define},             {"controller_state", controller_state},
       {"lyapunov", lyapunov},         {"zero_dynamics", zero_dynamics_step},
-      {"lagrangian", lagrangian},     {"linearize", linearize}};
+      {"lagrangian", lagrangian},     {"linearize", linearize},
+      {"unknown", unknown},           {"adaptive", adaptive}};
   auto it = kinds.find(r.kind);
   if (it == kinds.end()) {
     std::string known;
     for (const auto& [k, f] : kinds) known += (known.empty() ? "" : ", ") + k;
     throw SpecError(t.where("kind"), "unknown step kind '" + r.kind + "' (known: " + known + ")");
   }
+  // The estimate's dynamics live in the plant's terms only: later steps could not differentiate along them.
+  if (c.d.uncertainty && c.d.uncertainty->adapted)
+    throw SpecError(t.where("kind"), "the adaptive step must be the recipe's last");
   for (const auto& s : c.d.steps)
     if (s.name == r.name) throw SpecError(t.where("name"), "a step named '" + r.name + "' exists already");
   it->second(c, t, r);

@@ -20,6 +20,11 @@
 //   zero_dynamics   held = [...]: what remains with those states at 0, and its stability
 //   include         file = "...": the [[step]]s of another file, in place
 //   lagrangian      records the plant's Euler–Lagrange derivation (for claims about a model)
+//   unknown         unknown, estimate, [inputs] u = expression in u and the unknown: what the true
+//                   plant receives; the design continues with the estimate for the unknown (first step)
+//   adaptive        surfaces = [sliding_mode steps], gain: the estimate's law derived on the true loop,
+//                   V' checked                                              -> <name>.phi.<surface>,
+//                                                                              .rhs.<estimate>, .V, .V_dot
 #pragma once
 
 #include <map>

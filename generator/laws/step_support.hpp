@@ -1,6 +1,7 @@
 // What the step kinds of recipe_steps.cpp share: reading symbols, gains and states from a step's
 // table, printing for the step record, and the step functions themselves (one file per theme:
-// steps_transforms.cpp, steps_laws.cpp, steps_checks.cpp). Internal to the recipe loader.
+// steps_transforms.cpp, steps_laws.cpp, steps_checks.cpp,
+// steps_adaptive.cpp). Internal to the recipe loader.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -44,5 +45,7 @@ void controller_state(StepContext& c, TomlTable& t, StepRecord& r);
 void lyapunov(StepContext& c, TomlTable& t, StepRecord& r);
 void zero_dynamics_step(StepContext& c, TomlTable& t, StepRecord& r);
 void lagrangian(StepContext& c, TomlTable& t, StepRecord& r);
+void unknown(StepContext& c, TomlTable& t, StepRecord& r);
+void adaptive(StepContext& c, TomlTable& t, StepRecord& r);
 
 }  // namespace lawgen::steps

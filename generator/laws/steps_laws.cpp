@@ -180,17 +180,19 @@ void sliding_mode(StepContext& c, TomlTable& t, StepRecord& r) {
   c.d.record(r.name + ".s_dot", s.s_dot);
   c.d.record(r.name + ".target", law.target);
   c.d.record(r.name + ".solution", res.solution[0]);
-  // The reaching condition in the surface variable itself (how the thesis writes V'), with the
-  // symbol `surface_symbol` standing for s.
-  if (t.has("surface_symbol")) {
-    const ex sigma = declare_or_reuse(c, t.string("surface_symbol"), t.where("surface_symbol"));
-    const ReachingLaw in_sigma = make_reaching_law(kind, sigma, gains, c.d.param_values, twisting);
-    c.d.record(r.name + ".reaching", simplify_sign_products((sigma * in_sigma.target).expand()));
-    c.d.record(r.name + ".target_in_s", in_sigma.target);
-  } else {
-    t.accept("surface_symbol");
-    c.d.record(r.name + ".reaching", simplify_sign_products((s.s * law.target).expand()));
-  }
+  // The reaching condition s s' in the surface variable itself (how the thesis writes V', and
+  // what an adaptive step's V' sums), with the symbol `surface_symbol` (or one named after the
+  // step) standing for s.
+  const bool named = t.has("surface_symbol");
+  const ex sigma = named ? declare_or_reuse(c, t.string("surface_symbol"), t.where("surface_symbol"))
+                         : ex(GiNaC::realsymbol(r.name));
+  if (!named) t.accept("surface_symbol");
+  const ReachingLaw in_sigma = make_reaching_law(kind, sigma, gains, c.d.param_values, twisting);
+  const ex reaching_in_s = simplify_sign_products((sigma * in_sigma.target).expand());
+  c.d.record(r.name + ".surface_symbol", sigma);
+  c.d.record(r.name + ".reaching_in_s", reaching_in_s);
+  c.d.record(r.name + ".target_in_s", in_sigma.target);
+  c.d.record(r.name + ".reaching", named ? reaching_in_s : simplify_sign_products((s.s * law.target).expand()));
   c.d.monitors.push_back({r.name, s.s});
   export_name(c, r.name, s.s, t.where());
   c.d.ws.substitute_inputs({{input, res.solution[0]}});

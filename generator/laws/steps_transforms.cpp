@@ -187,6 +187,7 @@ void linearize(StepContext& c, TomlTable& t, StepRecord& r) {
     const ex x = symbol_named(c, t.string("regularize"), t.where("regularize"));
     const ex delta = step_expression(c, t.text("delta"));
     for (auto& s : res.solution) s = regularize(s, x, delta);
+    c.d.unshift[sign_nz(x)] = 0;
     r.notes.push_back("Singular where det A = " + emit::to_text(st.determinant) + " = 0; every denominator in " + symbol_name(x) +
                       " is shifted to " + symbol_name(x) + " + " + emit::to_text(delta) + "*sign_nz(" + symbol_name(x) +
                       "), finite everywhere and exact where |" + symbol_name(x) + "| >> " + emit::to_text(delta) + ".");

@@ -53,10 +53,7 @@ GiNaC::ex rebuild(const GiNaC::ex& e, const GiNaC::exvector& ops) {
 GiNaC::ex substitute(const GiNaC::ex& e, const GiNaC::exmap& rules) {
   std::unordered_map<GiNaC::ex, GiNaC::ex, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> memo;
   std::function<GiNaC::ex(const GiNaC::ex&)> walk = [&](const GiNaC::ex& x) -> GiNaC::ex {
-    if (GiNaC::is_a<GiNaC::symbol>(x)) {
-      auto r = rules.find(x);
-      return r == rules.end() ? x : r->second;
-    }
+    if (auto r = rules.find(x); r != rules.end()) return r->second;
     if (x.nops() == 0) return x;
     auto hit = memo.find(x);
     if (hit != memo.end()) return hit->second;

@@ -30,7 +30,8 @@ size_t graph_size(const GiNaC::ex& e);
 namespace lawgen {
 
 // Substitution that visits every distinct subexpression once (GiNaC's subs() walks the tree).
-// `rules` maps symbols to expressions; the result shares structure with `e` where nothing changed.
+// `rules` maps symbols, or whole subexpressions matched structurally (sign_nz(x) -> 0), to
+// expressions; the result shares structure with `e` where nothing changed.
 GiNaC::ex substitute(const GiNaC::ex& e, const GiNaC::exmap& rules);
 
 // Rebuilds `e` (an add, mul, power or function) with new operands, re-evaluating it.

@@ -1,6 +1,7 @@
 #include "transforms/working_system.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "symbolic/lie.hpp"
 #include "symbolic/traverse.hpp"
@@ -28,6 +29,14 @@ void WorkingSystem::substitute_inputs(const GiNaC::exmap& values) {
 }
 
 ex WorkingSystem::in_plant_terms(const ex& e) const { return substitute(e, to_plant); }
+
+ex WorkingSystem::ctrl_rhs_in_plant_terms(const ex& c) const {
+  if (auto it = ctrl_dynamics_in_plant_terms.find(c); it != ctrl_dynamics_in_plant_terms.end()) return it->second;
+  if (auto it = ctrl_dynamics.find(c); it != ctrl_dynamics.end()) return in_plant_terms(it->second);
+  for (size_t i = 0; i < states.size(); ++i)
+    if (in_plant_terms(states[i]).is_equal(c)) return in_plant_terms(rhs[i]);
+  throw std::invalid_argument("controller state '" + symbol_name(c) + "' is not a coordinate of the design");
+}
 
 WorkingSystem working_system_of(const Plant& plant) {
   WorkingSystem w;

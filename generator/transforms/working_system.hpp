@@ -36,6 +36,9 @@ struct WorkingSystem {
   // Controller states that are no longer coordinates (a normal form replaced them) and their
   // dynamics, in symbols to_plant maps.
   GiNaC::exmap ctrl_dynamics;
+  // Controller states whose dynamics were derived on the true closed loop (adaptive estimates),
+  // already in the plant's states and controller states.
+  GiNaC::exmap ctrl_dynamics_in_plant_terms;
 
   bool exact() const { return assumptions.empty(); }
   int index_of(const GiNaC::ex& state) const;  // -1 when not a current state
@@ -46,6 +49,9 @@ struct WorkingSystem {
   void substitute_inputs(const GiNaC::exmap& values);
   // Expresses `e` (in current states) in the plant's states and controller states.
   GiNaC::ex in_plant_terms(const GiNaC::ex& e) const;
+  // The dynamics of controller state `c` (one of ctrl_states) in the plant's states and
+  // controller states. Throws std::invalid_argument when `c` has none.
+  GiNaC::ex ctrl_rhs_in_plant_terms(const GiNaC::ex& c) const;
 };
 
 // The plant itself: states, inputs, rhs; to_plant the identity.

@@ -9,3 +9,4 @@ endfunction()
 
 lawgen_plant_test(pvtol_flat_tests test_pvtol_flat.cpp ${LAWGEN_GENERATED_DIR})
 lawgen_plant_test(quadrotor_flat_tests test_quadrotor_flat.cpp ${LAWGEN_GENERATED_DIR}/quadrotor)
+lawgen_plant_test(pvtol_adaptive_tests test_pvtol_adaptive.cpp ${LAWGEN_GENERATED_DIR})
