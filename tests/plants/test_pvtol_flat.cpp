@@ -60,23 +60,36 @@ INSTANTIATE_TEST_SUITE_P(Laws, PvtolFlatSliding,
                            return n.substr(n.find('.') + 1);
                          });
 
-TEST(PvtolFlat, SettlesWithTwentyPercentEpsMismatchBetweenLawAndAircraft) {
+// Robustness of every flat design, each run by the method of its nominal test above (the
+// switching laws sampled at 1 kHz, as on hardware).
+class PvtolFlatRobust : public ::testing::TestWithParam<SlidingCase> {
+ protected:
+  lawgen_test::Run<LawInfo> run(const Ic& ic, double eps, double g) const {
+    auto r = flat_run(ic, eps, g, GetParam().law);
+    r.options.method = GetParam().method;
+    r.options.sample_rate = 1000;
+    return r;
+  }
+};
+
+TEST_P(PvtolFlatRobust, SettlesWithTwentyPercentEpsMismatchBetweenLawAndAircraft) {
   for (const Ic& ic : kThesisIcs)
     for (double mismatch : {0.8, 1.2})
       for (double g : {1.0, 9.81}) {
-        auto r = flat_run(ic, 0.1, g);
+        auto r = run(ic, 0.1, g);
         r.plant_set["eps"] = 0.1 * mismatch;
         const lawsim::Summary s = lawgen_test::simulate(r);
-        SCOPED_TRACE(std::string("fig. ") + ic.figure + " eps_plant/eps_law " + std::to_string(mismatch));
+        SCOPED_TRACE(std::string("fig. ") + ic.figure + " eps_plant/eps_law " + std::to_string(mismatch) + " g " +
+                     std::to_string(g));
         EXPECT_TRUE(s.settled) << "final |x| = " << s.final_state_norm;
         EXPECT_LT(s.max_abs_state(4), kHalfPi);
       }
 }
 
-TEST(PvtolFlat, SettlesUnderSampledDataControlAtOneHundredHertzAndOneKilohertz) {
+TEST_P(PvtolFlatRobust, SettlesUnderSampledDataControlAtOneHundredHertzAndOneKilohertz) {
   for (const Ic& ic : kThesisIcs)
     for (double rate : {100.0, 1000.0}) {
-      auto r = flat_run(ic, 0.1, 9.81);
+      auto r = run(ic, 0.1, 9.81);
       r.options.method = lawsim::Method::kSampled;
       r.options.sample_rate = rate;
       const lawsim::Summary s = lawgen_test::simulate(r);
@@ -85,12 +98,12 @@ TEST(PvtolFlat, SettlesUnderSampledDataControlAtOneHundredHertzAndOneKilohertz) 
     }
 }
 
-TEST(PvtolFlat, BoundedDisturbancesLeaveABoundedSmallError) {
-  // d(t) = 0.1 sin(t): matched (on omega', the channel of u2) and unmatched (on vx'). The law has
-  // no integral action, so the state does not settle to 0; it must stay bounded and near it.
+TEST_P(PvtolFlatRobust, BoundedDisturbancesLeaveABoundedSmallError) {
+  // d(t) = 0.1 sin(t): matched (on omega', the channel of u2) and unmatched (on vx'). The laws
+  // have no integral action, so the state does not settle to 0; it must stay bounded and near it.
   for (int channel : {5, 1})
     for (const Ic& ic : kThesisIcs) {
-      auto r = flat_run(ic, 0.1, 9.81);
+      auto r = run(ic, 0.1, 9.81);
       r.disturbance = [channel](double t, const double*, double* d) {
         for (int i = 0; i < 6; ++i) d[i] = 0;
         d[channel] = 0.1 * std::sin(t);
@@ -102,6 +115,17 @@ TEST(PvtolFlat, BoundedDisturbancesLeaveABoundedSmallError) {
       EXPECT_LT(s.max_abs_state(4), kHalfPi);
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Laws, PvtolFlatRobust,
+                         ::testing::Values(SlidingCase{"pvtol.flat_bs", lawsim::Method::kDopri5},
+                                           SlidingCase{"pvtol.flat_smc", lawsim::Method::kSampled},
+                                           SlidingCase{"pvtol.flat_smc_bl", lawsim::Method::kDopri5},
+                                           SlidingCase{"pvtol.flat_sta", lawsim::Method::kSampled},
+                                           SlidingCase{"pvtol.flat_asmc", lawsim::Method::kSampled}),
+                         [](const ::testing::TestParamInfo<SlidingCase>& i) {
+                           std::string n = i.param.law;
+                           return n.substr(n.find('.') + 1);
+                         });
 
 TEST(PvtolFlat, NoNanOrInfAtAndNearZeroThrust) {
   // The decoupling matrix is singular at ubar = 0; the law shifts it to ubar + delta*sign_nz(ubar)
