@@ -2,6 +2,7 @@
 // of a stabilizing law, asserted as invariants of whole runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -128,21 +129,31 @@ INSTANTIATE_TEST_SUITE_P(Laws, PvtolFlatRobust,
                          });
 
 TEST(PvtolFlat, NoNanOrInfAtAndNearZeroThrust) {
-  // The decoupling matrix is singular at ubar = 0; the law shifts it to ubar + delta*sign_nz(ubar)
-  // in every denominator. At ubar = 0 exactly, at +-1e-300 and +-1e-9, from random states, every
-  // output is finite.
-  const LawInfo& law = law_named("pvtol.flat_bs");
-  std::vector<double> p(law.param_defaults, law.param_defaults + law.num_params);
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> d(-2, 2);
-  for (double ubar : {0.0, 1e-300, -1e-300, 1e-9, -1e-9, 1e-3, -1e-3}) {
-    for (int n = 0; n < 200; ++n) {
-      double x[6], c[2] = {ubar, d(rng)}, u[2], dc[2], m[16];
-      for (double& xi : x) xi = d(rng);
-      law.eval(x, c, p.data(), u, dc);
-      law.monitors(x, c, p.data(), m);
-      for (double v : {u[0], u[1], dc[0], dc[1]}) ASSERT_TRUE(std::isfinite(v)) << "ubar = " << ubar;
-      for (int i = 0; i < law.num_monitors; ++i) ASSERT_TRUE(std::isfinite(m[i]));
+  // The decoupling matrix is singular at ubar = 0; each flat law shifts it to
+  // ubar + delta*sign_nz(ubar) in every denominator. At ubar = 0 exactly, at +-1e-300 and +-1e-9,
+  // from random states (and random other controller states), every output is finite.
+  for (const char* name : {"pvtol.flat_bs", "pvtol.flat_smc", "pvtol.flat_smc_bl", "pvtol.flat_sta", "pvtol.flat_asmc"}) {
+    SCOPED_TRACE(name);
+    const LawInfo& law = law_named(name);
+    const std::vector<std::string> ctrl_names(law.ctrl_state_names, law.ctrl_state_names + law.num_ctrl_states);
+    const auto ubar_at = std::find(ctrl_names.begin(), ctrl_names.end(), "ubar") - ctrl_names.begin();
+    ASSERT_LT(ubar_at, law.num_ctrl_states) << "no controller state ubar";
+    std::vector<double> p(law.param_defaults, law.param_defaults + law.num_params);
+    std::vector<double> c(static_cast<size_t>(law.num_ctrl_states)), dc(c.size()), m(static_cast<size_t>(law.num_monitors));
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> d(-2, 2);
+    for (double ubar : {0.0, 1e-300, -1e-300, 1e-9, -1e-9, 1e-3, -1e-3}) {
+      for (int n = 0; n < 200; ++n) {
+        double x[6], u[2];
+        for (double& xi : x) xi = d(rng);
+        for (double& ci : c) ci = d(rng);
+        c[static_cast<size_t>(ubar_at)] = ubar;
+        law.eval(x, c.data(), p.data(), u, dc.data());
+        law.monitors(x, c.data(), p.data(), m.data());
+        for (double v : {u[0], u[1]}) ASSERT_TRUE(std::isfinite(v)) << "ubar = " << ubar;
+        for (double v : dc) ASSERT_TRUE(std::isfinite(v)) << "ubar = " << ubar;
+        for (double v : m) ASSERT_TRUE(std::isfinite(v)) << "ubar = " << ubar;
+      }
     }
   }
 }
