@@ -17,25 +17,24 @@ namespace {
 using GiNaC::ex;
 namespace fs = std::filesystem;
 
+// The unknown theta, its estimate and the adaptation gain of the small loops below.
+const GiNaC::realsymbol th("th"), th_hat("th_hat"), gamma_("gamma");
+
+AdaptationProblem one_surface(std::vector<ex> states, std::vector<ex> true_field, const ex& s, const ex& target) {
+  return {std::move(states), std::move(true_field), {s}, {target}, th, th_hat, gamma_};
+}
+
 // x' = v + theta, v' = u on the true plant; designed with theta_hat for theta: on the model
 // s = lambda x + v has s' = lambda (v + theta_hat) + u, and u = -lambda (v + theta_hat) - k s
 // gives s' = -k s. On the true loop s' = -k s + lambda (theta - theta_hat).
 TEST(Adapt, DoubleIntegratorWithAnUnknownDrift) {
-  GiNaC::realsymbol x("x"), v("v"), th("th"), th_hat("th_hat"), lambda("lambda"), k("k"), gamma("gamma");
+  GiNaC::realsymbol x("x"), v("v"), lambda("lambda"), k("k");
   const ex s = lambda * x + v;
   const ex u = -lambda * (v + th_hat) - k * s;
-  AdaptationProblem p;
-  p.states = {x, v};
-  p.true_field = {v + th, u};
-  p.surfaces = {s};
-  p.targets = {-k * s};
-  p.unknown = th;
-  p.estimate = th_hat;
-  p.gain = gamma;
-  const AdaptationDesign d = adapt(p);
+  const AdaptationDesign d = adapt(one_surface({x, v}, {v + th, u}, s, -k * s));
   ASSERT_TRUE(d.holds()) << d.rate.witness;
   EXPECT_TRUE(check_identity(d.regressor[0], lambda).holds) << d.regressor[0];
-  EXPECT_TRUE(check_identity(d.estimate_rhs, gamma * lambda * s).holds) << d.estimate_rhs;
+  EXPECT_TRUE(check_identity(d.estimate_rhs, gamma_ * lambda * s).holds) << d.estimate_rhs;
   EXPECT_TRUE(check_identity(d.claimed_rate, -k * s * s).holds);
   EXPECT_EQ(d.rate.method, IdentityMethod::Expansion);
 }
@@ -43,33 +42,18 @@ TEST(Adapt, DoubleIntegratorWithAnUnknownDrift) {
 TEST(Adapt, ASurfaceThatUsesTheEstimateBreaksTheIdentity) {
   // s = x + v - theta_hat: once theta_hat moves, s' gains -theta_hat', which the estimate law
   // does not cancel (tuning functions would). The check must see it.
-  GiNaC::realsymbol x("x"), v("v"), th("th"), th_hat("th_hat"), k("k"), gamma("gamma");
+  GiNaC::realsymbol x("x"), v("v"), k("k");
   const ex s = x + v - th_hat;
-  AdaptationProblem p;
-  p.states = {x, v};
-  p.true_field = {v, -v - k * s + th - th_hat};  // s' = -k s + (theta - theta_hat) with theta_hat held
-  p.surfaces = {s};
-  p.targets = {-k * s};
-  p.unknown = th;
-  p.estimate = th_hat;
-  p.gain = gamma;
-  const AdaptationDesign d = adapt(p);
+  // With theta_hat held: s' = -k s + (theta - theta_hat).
+  const AdaptationDesign d = adapt(one_surface({x, v}, {v, -v - k * s + th - th_hat}, s, -k * s));
   EXPECT_TRUE(d.surface_rate[0].holds);
   EXPECT_FALSE(d.rate.holds);
   EXPECT_FALSE(d.holds());
 }
 
 TEST(Adapt, AnUnknownThatEntersNonlinearlyIsRefused) {
-  GiNaC::realsymbol x("x"), th("th"), th_hat("th_hat"), k("k"), gamma("gamma");
-  AdaptationProblem p;
-  p.states = {x};
-  p.true_field = {-k * x + th * th - th_hat * th_hat};
-  p.surfaces = {x};
-  p.targets = {-k * x};
-  p.unknown = th;
-  p.estimate = th_hat;
-  p.gain = gamma;
-  EXPECT_THROW(adapt(p), std::invalid_argument);
+  GiNaC::realsymbol x("x"), k("k");
+  EXPECT_THROW(adapt(one_surface({x}, {-k * x + th * th - th_hat * th_hat}, x, -k * x)), std::invalid_argument);
 }
 
 const Law& law_named(const Project& p, const std::string& qualified) {
