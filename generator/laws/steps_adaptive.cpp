@@ -32,6 +32,32 @@ std::vector<ex> perturbed_inputs(const Plant& p, const Uncertainty& u, const std
   return out;
 }
 
+// The true closed loop in the plant's states and the controller's, the estimate held constant;
+// surfaces and gain still to be filled in.
+AdaptationProblem true_loop(const Derivation& d, const Uncertainty& u) {
+  const WorkingSystem& w = d.ws;
+  const Plant& p = *w.plant;
+  AdaptationProblem prob;
+  prob.unknown = u.unknown;
+  prob.estimate = u.estimate;
+  prob.states = p.state_ex();
+  std::vector<ex> law_inputs;
+  for (const auto& pi : w.plant_inputs) law_inputs.push_back(w.in_plant_terms(pi));
+  prob.true_field = p.field_with(perturbed_inputs(p, u, law_inputs, u.unknown));
+  for (const auto& cs : w.ctrl_states) {
+    prob.states.push_back(cs);
+    try {
+      prob.true_field.push_back(w.ctrl_rhs_in_plant_terms(cs));
+    } catch (const std::invalid_argument& e) {
+      throw DerivationError(e.what());
+    }
+  }
+  // The identities hold for the law without its singularity shifts (they change it by a relative
+  // O(delta/|x|) away from the singular set).
+  for (auto& f : prob.true_field) f = substitute(f, d.unshift);
+  return prob;
+}
+
 }  // namespace
 
 void unknown(StepContext& c, TomlTable& t, StepRecord& r) {
@@ -76,7 +102,6 @@ void adaptive(StepContext& c, TomlTable& t, StepRecord& r) {
   if (c.d.design_model) throw SpecError(t.where("kind"), "adaptation on a design model is not supported");
   Uncertainty& u = *c.d.uncertainty;
   WorkingSystem& w = c.d.ws;
-  const Plant& p = *w.plant;
   const ex gain = step_expression(c, t.text("gain"));
   {
     const ex g = substitute(gain, c.d.param_values).evalf();
@@ -85,30 +110,12 @@ void adaptive(StepContext& c, TomlTable& t, StepRecord& r) {
                                            emit::to_text(g) + ")");
   }
 
-  // The true closed loop in the plant's states and the controller's.
-  AdaptationProblem prob;
-  prob.unknown = u.unknown;
-  prob.estimate = u.estimate;
+  AdaptationProblem prob = true_loop(c.d, u);
   prob.gain = gain;
-  prob.states = p.state_ex();
-  std::vector<ex> law_inputs;
-  for (const auto& pi : w.plant_inputs) law_inputs.push_back(w.in_plant_terms(pi));
-  prob.true_field = p.field_with(perturbed_inputs(p, u, law_inputs, u.unknown));
-  for (const auto& cs : w.ctrl_states) {
-    prob.states.push_back(cs);
-    try {
-      prob.true_field.push_back(w.ctrl_rhs_in_plant_terms(cs));
-    } catch (const std::invalid_argument& e) {
-      throw DerivationError(e.what());
-    }
-  }
-  // The identities hold for the law without its singularity shifts (they change it by a relative
-  // O(delta/|x|) away from the singular set).
-  for (auto& f : prob.true_field) f = substitute(f, c.d.unshift);
   const std::vector<std::string> names = t.strings("surfaces");
   if (names.empty()) throw SpecError(t.where("surfaces"), "needs at least one surface");
   ex reaching = 0;  // sum of s_i T_i in the surface variables
-  std::vector<ex> sigmas = w.states;  // a reaching law's own state (super-twisting) is a state
+  std::vector<ex> sigmas;
   for (const auto& n : names) {
     auto s = c.d.ledger.find(n + ".s");
     auto target = c.d.ledger.find(n + ".target");
@@ -137,7 +144,9 @@ void adaptive(StepContext& c, TomlTable& t, StepRecord& r) {
   for (const ex& e : std::vector<ex>{d.estimate_rhs, d.claimed_rate})
     if (contains_symbol(e, u.unknown)) throw DerivationError("adaptive: the unknown survived into the law");
   c.d.param_values.erase(u.estimate);  // a state from here on
-  const NegativityResult neg = check_negative(reaching, sigmas, c.d.param_values);
+  std::vector<ex> vars = w.states;  // a reaching law's own state (super-twisting) is one of them
+  vars.insert(vars.end(), sigmas.begin(), sigmas.end());
+  const NegativityResult neg = check_negative(reaching, vars, c.d.param_values);
   if (!neg.holds())
     throw SpecError(t.where("surfaces"), "V' = sum of s_i times its target is not shown <= 0: " + neg.detail);
 
@@ -160,7 +169,7 @@ void adaptive(StepContext& c, TomlTable& t, StepRecord& r) {
   for (const auto& n : names) sum += (sum.empty() ? "" : " + ") + n + "\\,\\phi_{" + n + "}";
   r.math.push_back(dot(est) + " = " + emit::to_latex(gain) + "\\,(" + sum + ")");
   ex v_in_s = GiNaC::pow(u.unknown - u.estimate, 2) / (2 * gain);
-  for (size_t i = 1; i < sigmas.size() - w.states.size() + 1; ++i) v_in_s += GiNaC::pow(sigmas[w.states.size() + i - 1], 2) / 2;
+  for (const auto& sigma : sigmas) v_in_s += GiNaC::pow(sigma, 2) / 2;
   r.math.push_back("V = " + emit::to_latex(v_in_s));
   r.math.push_back("\\dot V = " + tex(c, reaching));
   std::string how;
