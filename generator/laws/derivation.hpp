@@ -54,6 +54,7 @@ struct Derivation {
   std::map<std::string, NegativityResult> negativity;  // lyapunov steps
   std::map<std::string, HurwitzResult> zero_dynamics;  // zero_dynamics steps
   std::vector<StepRecord> steps;
+  std::vector<std::string> findings;  // for the report's summary: what steps proved, one clause each
 
   // The design model the recipe declares (a snapshot of the working system) and the map from the
   // working states at that point to the model's own symbols.

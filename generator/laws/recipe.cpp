@@ -344,6 +344,7 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
   root.finish();
 
   record.steps = d.steps;
+  record.findings = d.findings;
   for (auto& l : laws) add_law(project, std::move(l));
   project.designs.push_back(std::move(record));
 }

@@ -165,6 +165,9 @@ void adaptive(StepContext& c, TomlTable& t, StepRecord& r) {
   c.d.record(r.name + ".V", d.lyapunov);
   c.d.record(r.name + ".V_dot", d.claimed_rate);
   c.d.negativity[r.name] = neg;
+  c.d.findings.push_back("with the unknown " + symbol_name(u.unknown) + " on the true plant, V' <= 0 along the adaptive loop (" +
+                         d.rate.how() + ", " + (neg.kind == NegativityResult::Kind::NegativeDefinite ? "definite" : "semidefinite") +
+                         ")");
   std::string sum;
   for (const auto& n : names) sum += (sum.empty() ? "" : " + ") + n + "\\,\\phi_{" + n + "}";
   r.math.push_back(dot(est) + " = " + emit::to_latex(gain) + "\\,(" + sum + ")");

@@ -93,6 +93,7 @@ std::string checks_sentence(const DesignRecord& d) {
       parts.push_back(law + (lc.holds ? " stabilizes " : " does not stabilize ") + lc.model +
                       " (linearization at the origin" + (lc.holds ? "" : ": " + lc.detail.substr(0, lc.detail.find(';'))) + ")");
   }
+  parts.insert(parts.end(), d.findings.begin(), d.findings.end());
   return d.title + ": " + join(parts, "; ", "; ");
 }
 

@@ -21,6 +21,7 @@ struct DesignRecord {
   std::vector<LawCheck> law_checks;
   std::vector<std::string> laws;         // qualified names emitted
   std::vector<std::string> assumptions;  // unrealizable equations the design model assumes
+  std::vector<std::string> findings;     // what steps proved beyond the laws' linearizations, one clause each
 };
 
 }  // namespace lawgen
