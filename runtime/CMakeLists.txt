@@ -31,10 +31,16 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
   find_package(Threads REQUIRED)
   add_library(lawrun_lib STATIC
     lawrun/scenario.cpp
+    lawrun/scenario_parse.cpp
+    lawrun/scenario_region.cpp
     lawrun/metrics.cpp
     lawrun/runner.cpp
+    lawrun/region.cpp
     lawrun/derivation_summary.cpp
     lawrun/report.cpp
+    lawrun/report_json.cpp
+    lawrun/report_robustness.cpp
+    lawrun/report_region.cpp
     lawrun/plots.cpp)
   target_include_directories(lawrun_lib PUBLIC ${LAWGEN_GENERATED_DIR})
   target_link_libraries(lawrun_lib

@@ -79,12 +79,16 @@ std::optional<Range> fitted(const std::vector<Series>& series, bool x_axis) {
   return Range{extent.min - pad, extent.max + pad};
 }
 
-// One run per law of the scenario at the point, by the scenario's plot method.
+// One run per law of the scenario at the point, by the scenario's plot method, with the exact law
+// model.
 std::vector<std::size_t> plotted_runs(const ReportInput& in, const Scenario& scenario, const SweepPoint& point) {
   std::vector<std::size_t> indices;
   for (std::size_t i = 0; i < in.runs->size(); ++i) {
     const PlannedRun& run = (*in.runs)[i];
-    if (run.scenario == &scenario && run.point == point && run.method == scenario.plot_method) indices.push_back(i);
+    // The law models the law exactly in the figures; the scaled ones are in the tables.
+    if (run.scenario == &scenario && run.point == point && run.method == scenario.plot_method && !run.law_model) {
+      indices.push_back(i);
+    }
   }
   return indices;
 }
@@ -252,10 +256,8 @@ mstch::map figure_node(const Figure& figure, const Scenario& scenario, const Swe
   };
 }
 
-}  // namespace
-
-std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text) {
-  // Every value lands inside a single-quoted gnuplot string, where a quote is written twice.
+// Every value lands inside a single-quoted gnuplot string, where a quote is written twice.
+std::string render_gnuplot(const std::string& template_text, const mstch::map& context) {
   mstch::config::escape = [](const std::string& text) {
     std::string escaped;
     for (const char ch : text) {
@@ -264,6 +266,19 @@ std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::str
     }
     return escaped;
   };
+  return mstch::render(template_text, context);
+}
+
+// A grid axis' range padded by half a grid step (or by 1 for a single value), so that the
+// outermost points are not drawn on the border.
+mstch::node grid_range(const GridAxis& axis) {
+  const double pad = axis.count > 1 ? 0.5 * (axis.to - axis.from) / (axis.count - 1) : 1.0;
+  return range_node(Range{axis.from - pad, axis.to + pad});
+}
+
+}  // namespace
+
+std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text) {
   std::vector<PlotScript> scripts;
   for (const auto& scenario : in.file->scenarios) {
     for (const auto& point : in.file->plot_points) {
@@ -275,11 +290,72 @@ std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::str
         script.set.images.push_back({fmt::format("{}, {}: {}", scenario.name, point.text(), figure.title), image});
         nodes.push_back(figure_node(figure, scenario, point, in, image));
       }
-      script.text = mstch::render(template_text, mstch::map{{"script", script.path}, {"figures", nodes}});
+      script.text = render_gnuplot(template_text, mstch::map{{"script", script.path}, {"figures", nodes}});
       scripts.push_back(std::move(script));
     }
   }
   return scripts;
+}
+
+std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const std::string& template_text) {
+  std::vector<RegionPicture> pictures;
+  for (std::size_t i = 0; i < in.region_jobs->size(); ++i) {
+    const RegionJob& job = (*in.region_jobs)[i];
+    const RegionResult& result = (*in.region_results)[i];
+    const Region& region = *job.region;
+    const std::string base = fmt::format("plots/region_{}_{}_{}", region.name, job.point.label(), job.law->name);
+    const std::string image = base + ".png";
+    const GridAxis& slices = region.axes[2];
+    // Values are compared with the CSV's within a millionth of the grid step.
+    const double step = slices.count > 1 ? (slices.to - slices.from) / (slices.count - 1) : 1.0;
+    mstch::array panels;
+    for (const double value : slices.values()) {
+      panels.push_back(mstch::map{{"title", fmt::format("{}0 = {:.4g}", slices.state, value)},
+                                  {"value", fmt::format("{}", value)},
+                                  {"tolerance", fmt::format("{:.3g}", 1e-6 * step)}});
+    }
+    // Panels of 420 pixels in at most four columns, a strip under them for the legend and the
+    // colour box; a grid point is drawn about as wide as its cell.
+    const int columns = std::min(slices.count, 4);
+    const int rows = (slices.count + columns - 1) / columns;
+    const int width = 420 * columns;
+    const int height = 70 + 400 * rows + 90;
+    const int cell_pixels = 330 / std::max(region.axes[0].count, region.axes[1].count);
+    const auto fraction = [](int pixels, int of) { return fmt::format("{:.4f}", static_cast<double>(pixels) / of); };
+    const std::string title =
+        fmt::format("region {}: {} at {}, {} for {:.3g} s — {} of {} starts converged ({:.1f} %)", region.name,
+                    job.law->name, job.point.text(), region.method.label(), region.duration,
+                    result.count(RegionVerdict::kConverged), result.cells.size(), 100.0 * result.converged_fraction());
+    const mstch::map context{
+        {"script", base + ".gp"},
+        {"output", image},
+        {"csv", job.stem + ".csv"},
+        {"title", title},
+        {"xlabel", region.axes[0].state + "0"},
+        {"ylabel", region.axes[1].state + "0"},
+        {"xrange", grid_range(region.axes[0])},
+        {"yrange", grid_range(region.axes[1])},
+        {"cbmax", fmt::format("{}", region.duration)},
+        {"pointsize", fmt::format("{:.2f}", std::clamp(cell_pixels / 6.0, 0.3, 3.0))},
+        {"rows", std::to_string(rows)},
+        {"columns", std::to_string(columns)},
+        {"width", std::to_string(width)},
+        {"height", std::to_string(height)},
+        {"left", fraction(60, width)},
+        {"right", fraction(width - 20, width)},
+        {"bottom", fraction(150, height)},
+        {"top", fraction(height - 60, height)},
+        {"xspacing", fraction(60, width)},
+        {"yspacing", fraction(70, height)},
+        {"legend_bottom", fraction(60, height)},
+        {"colorbox_bottom", fraction(25, height)},
+        {"colorbox_height", fraction(12, height)},
+        {"panels", panels},
+    };
+    pictures.push_back({base + ".gp", render_gnuplot(template_text, context),
+                        PlotImage{fmt::format("region {}: {}, {}", region.name, job.law->name, job.point.text()), image}});
+  }
+  return pictures;
 }
 
 void run_gnuplot(const std::string& gnuplot, const std::string& script, const std::string& working_dir) {

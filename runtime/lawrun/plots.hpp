@@ -3,9 +3,12 @@
 // laws' monitors — sliding surfaces or error coordinates — and the inputs), each law's run by
 // the scenario's plot method overlaid: the true plant's runs solid, the design model's dashed.
 //
-// The gnuplot text lives in a Mustache template (templates/plots/figures.gp.mustache); this
-// file only decides what goes in it. Scripts refer to the CSV files and write the PNGs relative
-// to the output folder, and are run there by gnuplot as a child process.
+// The regions of attraction get a picture per law and sweep point (build_region_pictures).
+//
+// The gnuplot text lives in Mustache templates (templates/plots/figures.gp.mustache and
+// region.gp.mustache); this file only decides what goes in them. Scripts refer to the CSV files
+// and write the PNGs relative to the output folder, and are run there by gnuplot as a child
+// process.
 //
 // Axis ranges: a diverging run would squash every other trace into a flat line, so each panel's
 // range is fitted to the runs that did not diverge (the diverging ones leave the frame, and say
@@ -35,6 +38,18 @@ struct PlotScript {
 // The scripts for every scenario at every plot point of the file, rendered from `template_text`
 // (ReportInput's plots member is not used).
 std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text);
+
+// The picture of one region job: a panel per value of the grid's third state, each start a point
+// at its first two states, converged ones coloured by settling time.
+struct RegionPicture {
+  std::string script_path;  // relative to the output folder, e.g. "plots/region_roa_eps0.1_g1_pvtol.flat_bs.gp"
+  std::string script;
+  PlotImage image;
+};
+
+// One picture per job of ReportInput's region_jobs (parallel to it), rendered from
+// `template_text` (templates/plots/region.gp.mustache).
+std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const std::string& template_text);
 
 // Runs `gnuplot script` in `working_dir`. Throws PlotError naming the script if gnuplot cannot be
 // started (not installed: the message says so) or exits unsuccessfully.

@@ -7,39 +7,21 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 
 #include <fmt/format.h>
 
+#include "lawrun/report_parts.hpp"
 #include "output/atomic_file.hpp"
-#include "output/summary_json.hpp"
 
 namespace lawrun {
 
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string num(double value) { return fmt::format("{:.3g}", value); }
-std::string num(const std::optional<double>& value) { return value ? num(*value) : "—"; }
-
 // "a" or "a–b", at the precision of the tables.
 std::string range(const std::vector<double>& values) {
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
   return num(*lo) == num(*hi) ? num(*lo) : fmt::format("{}–{}", num(*lo), num(*hi));
-}
-
-// A Markdown table cell: "|" would end it.
-std::string cell(const std::string& text) {
-  std::string escaped;
-  for (const char ch : text) {
-    if (ch == '|') escaped += '\\';
-    escaped += ch;
-  }
-  return escaped;
-}
-
-std::string model_of(const Registry& registry, const gen::PlantInfo& plant) {
-  return registry.is_design_model(plant) ? "design model" : "true plant";
 }
 
 // The value of the input called `name`, if the law's plant has one.
@@ -48,11 +30,6 @@ std::optional<double> input_value(const gen::PlantInfo& plant, const Eigen::Vect
     if (name == plant.input_names[i]) return values[i];
   }
   return std::nullopt;
-}
-
-template <class T>
-void append_unique(std::vector<T>& items, const T& item) {
-  if (std::find(items.begin(), items.end(), item) == items.end()) items.push_back(item);
 }
 
 // The input names of the laws' plants: those of the plant with the most inputs first (u1, u2
@@ -68,7 +45,13 @@ std::vector<std::string> input_names(std::vector<const gen::LawInfo*> laws) {
   return names;
 }
 
-// The runs of one scenario ordered for reading: by law, then method, then sweep point.
+// A run's method, with its law model when that is not exact: "sampled 1000 Hz, law eps = 0.8 × plant's".
+std::string method_and_model(const PlannedRun& run) {
+  return run.law_model ? fmt::format("{}, {}", run.method.label(), run.law_model->label()) : run.method.label();
+}
+
+// The runs of one scenario ordered for reading: by law, then method, then law model, then sweep
+// point.
 std::vector<std::size_t> runs_of(const ReportInput& in, const Scenario& scenario) {
   std::vector<std::size_t> indices;
   for (std::size_t i = 0; i < in.runs->size(); ++i) {
@@ -80,8 +63,11 @@ std::vector<std::size_t> runs_of(const ReportInput& in, const Scenario& scenario
   std::stable_sort(indices.begin(), indices.end(), [&](std::size_t a, std::size_t b) {
     const PlannedRun& ra = (*in.runs)[a];
     const PlannedRun& rb = (*in.runs)[b];
-    return std::make_pair(position(scenario.laws, ra.law), position(scenario.methods, ra.method)) <
-           std::make_pair(position(scenario.laws, rb.law), position(scenario.methods, rb.method));
+    const auto models = scenario.law_models();
+    return std::make_tuple(position(scenario.laws, ra.law), position(scenario.methods, ra.method),
+                           position(models, ra.law_model)) <
+           std::make_tuple(position(scenario.laws, rb.law), position(scenario.methods, rb.method),
+                           position(models, rb.law_model));
   });
   return indices;
 }
@@ -146,7 +132,8 @@ void write_how(std::string& md, const ReportInput& in) {
   }
   fmt::format_to(out,
                  "- **Sweep.** Every scenario runs at {}: each value is set by name in the plant's and in the "
-                 "law's parameter vector (the law's model of the plant is then exact).",
+                 "law's parameter vector (the law's model of the plant is then exact, except in the runs with a "
+                 "scaled law parameter, below).",
                  join(axes));
   for (const auto* plant : plants) {
     bool depends = false;
@@ -194,7 +181,13 @@ void write_how(std::string& md, const ReportInput& in) {
   fmt::format_to(out,
                  "- **Roll.** max |θ| over the run (the roll angle: `theta` of pvtol, `x5` of chain6, as the "
                  "scenario file's `[plants]` says), and the first output row at which θ left (−π/2, π/2), "
-                 "i.e. the aircraft turned on its side.\n\n");
+                 "i.e. the aircraft turned on its side.\n");
+  fmt::format_to(out,
+                 "- **Perturbations.** A scenario may add a disturbance d(t) to the derivative of one plant "
+                 "state; an *input bias*, a constant the plant receives on top of the law's command on one "
+                 "input (an actuator offset the law does not know of; the recorded input is the law's "
+                 "command); and *law models*: for each factor of a `law_scale`, one more run in which the law's "
+                 "value of a plant parameter is that factor times the plant's.\n\n");
 }
 
 void write_table(std::string& md, const ReportInput& in, const Scenario& scenario) {
@@ -212,7 +205,7 @@ void write_table(std::string& md, const ReportInput& in, const Scenario& scenari
     const RunOutcome& o = (*in.outcomes)[i];
     const gen::PlantInfo& plant = *run.law->plant;
     fmt::format_to(out, "| `{}` | {} | {} | {} | {} | {} |", run.law->name, plant.name, run.point.text(),
-                   run.method.label(), cell(o.verdict.text), num(o.summary.settling_time));
+                   method_and_model(run), cell(o.verdict.text), num(o.summary.settling_time));
     for (const auto& name : inputs) fmt::format_to(out, " {} |", num(input_value(plant, o.summary.peak_abs_input, name)));
     const std::string left = o.roll_exit_time ? num(*o.roll_exit_time) : (o.roll_left_band ? "between rows" : "no");
     fmt::format_to(out, " {} | {} |", num(o.max_abs_roll), left);
@@ -234,6 +227,15 @@ void write_scenario(std::string& md, const ReportInput& in, const Scenario& scen
     const auto& d = *scenario.disturbance;
     fmt::format_to(out, " Disturbance: d(t) = {} sin({} t) added to {}' ({}).", num(d.amplitude), num(d.frequency),
                    d.state, d.description);
+  }
+  if (scenario.input_bias) {
+    const auto& b = *scenario.input_bias;
+    fmt::format_to(out, " Input bias: the plant receives {} + {} ({}).", b.input, num(b.value), b.description);
+  }
+  if (!scenario.law_scales.empty()) {
+    std::vector<std::string> models;
+    for (const auto& scale : scenario.law_scales) models.push_back(scale.label());
+    fmt::format_to(out, " Besides the exact law model, every run is repeated with: {}.", join(models));
   }
   if (!scenario.notes.empty()) fmt::format_to(out, " {}", scenario.notes);
   fmt::format_to(out, "\n\n");
@@ -337,90 +339,6 @@ void write_text_file(const std::string& path, const std::string& text) {
   file.commit();
 }
 
-void write_run_json(lawsim::JsonWriter& j, const ReportInput& in, std::size_t i) {
-  const PlannedRun& run = (*in.runs)[i];
-  const RunOutcome& o = (*in.outcomes)[i];
-  const gen::LawInfo& law = *run.law;
-  const gen::PlantInfo& plant = *law.plant;
-  const auto states = names_of(plant.state_names, plant.num_states);
-  const auto inputs = names_of(plant.input_names, plant.num_inputs);
-  j.begin_object();
-  j.key("scenario").string(run.scenario->name);
-  j.key("figures").string(run.scenario->figures);
-  j.key("design").string(run.scenario->design);
-  j.key("law").string(law.name);
-  j.key("plant").string(plant.name);
-  j.key("model").string(model_of(*in.registry, plant));
-  j.key("method").string(run.method.label());
-  j.key("sample_rate");
-  if (run.method.method == lawsim::Method::kSampled) {
-    j.number(run.method.sample_rate);
-  } else {
-    j.null();
-  }
-  j.key("t_end").number(run.request.sim.t_end);
-  j.key("sweep").begin_object();
-  for (const auto& [name, value] : run.point.values) j.key(name).number(value);
-  j.end_object();
-  j.key("parameters").begin_object();
-  j.key("plant");
-  lawsim::write_named_values(j, names_of(plant.param_names, plant.num_params), run.request.plant_params);
-  j.key("law");
-  lawsim::write_named_values(j, names_of(law.param_names, law.num_params), run.request.law_params);
-  j.end_object();
-  j.key("initial_state");
-  lawsim::write_named_values(j, states, run.request.x0);
-  j.key("initial_ctrl_state");
-  lawsim::write_named_values(j, names_of(law.ctrl_state_names, law.num_ctrl_states), run.request.c0);
-  j.key("disturbance");
-  if (const auto& d = run.scenario->disturbance) {
-    j.begin_object();
-    j.key("state").string(d->state);
-    j.key("amplitude").number(d->amplitude);
-    j.key("frequency").number(d->frequency);
-    j.end_object();
-  } else {
-    j.null();
-  }
-  j.key("csv").string(run.stem + ".csv");
-  j.key("verdict").begin_object();
-  j.key("kind").string(to_string(o.verdict.kind));
-  j.key("time").number(o.verdict.time);
-  j.key("text").string(o.verdict.text);
-  j.end_object();
-  j.key("metrics").begin_object();
-  j.key("settling_time").number(o.summary.settling_time);
-  j.key("peak_abs_input");
-  lawsim::write_named_values(j, inputs, o.summary.peak_abs_input);
-  j.key("max_abs_roll").number(o.max_abs_roll);
-  j.key("roll_left_band").boolean(o.roll_left_band);
-  j.key("roll_exit_time").number(o.roll_exit_time);
-  j.key("total_variation_per_second");
-  lawsim::write_named_values(j, inputs, o.variation_rate);
-  j.key("last_step").number(o.last_step);
-  j.end_object();
-  j.key("summary");
-  lawsim::write_summary(j, o.summary, states, inputs);
-  j.end_object();
-}
-
-void write_json_files(const ReportInput& in, const std::string& out_dir) {
-  lawsim::JsonWriter all;
-  all.begin_object();
-  all.key("scenario_file").string(in.file->path);
-  all.key("derivation_report").string(in.derivation->path());
-  all.key("runs").begin_array();
-  for (std::size_t i = 0; i < in.runs->size(); ++i) {
-    lawsim::JsonWriter one;
-    write_run_json(one, in, i);
-    write_text_file((fs::path(out_dir) / ((*in.runs)[i].stem + ".json")).string(), one.str() + "\n");
-    write_run_json(all, in, i);
-  }
-  all.end_array();
-  all.end_object();
-  write_text_file((fs::path(out_dir) / "summary.json").string(), all.str() + "\n");
-}
-
 std::string report_markdown(const ReportInput& in) {
   std::string md;
   auto out = std::back_inserter(md);
@@ -428,12 +346,16 @@ std::string report_markdown(const ReportInput& in) {
   fmt::format_to(out,
                  "Written by lawrun from `{}`: {} runs. Every verdict in this report is measured from those runs "
                  "(trajectories and JSON summaries under `runs/`, all of them in `summary.json`); the reasons "
-                 "quoted per design are the summary of lawgen's derivation report, `{}`.\n\n",
+                 "quoted per design are the summary of lawgen's derivation report, `{}`. The robustness "
+                 "comparison and the regions of attraction, when the scenario file asks for them, close the "
+                 "report.\n\n",
                  in.file->path, in.runs->size(), in.derivation->path());
   write_how(md, in);
   std::vector<std::string> designs;
   for (const auto& s : in.file->scenarios) append_unique(designs, s.design);
   for (const auto& design : designs) write_design(md, in, design);
+  write_robustness(md, in);
+  write_regions(md, in);
   return md;
 }
 
@@ -447,7 +369,7 @@ void print_table(const ReportInput& in, std::FILE* out) {
     const PlannedRun& run = (*in.runs)[i];
     scenario_width = std::max(scenario_width, run.scenario->name.size());
     law_width = std::max(law_width, std::string_view(run.law->name).size());
-    method_width = std::max(method_width, run.method.label().size());
+    method_width = std::max(method_width, method_and_model(run).size());
     cell_width = std::max({cell_width, cell_code((*in.outcomes)[i]).size(), run.point.label().size()});
   }
   fmt::print(out, "{:<{}}  {:<{}}  {:<{}}", "scenario", scenario_width, "law", law_width, "method", method_width);
@@ -455,11 +377,11 @@ void print_table(const ReportInput& in, std::FILE* out) {
   fmt::print(out, "\n");
   for (const auto& scenario : in.file->scenarios) {
     const auto indices = runs_of(in, scenario);
-    // runs_of orders by law and method, each group listing the sweep points in order.
+    // runs_of orders by law, method and law model, each group listing the sweep points in order.
     for (std::size_t g = 0; g < indices.size(); g += points.size()) {
       const PlannedRun& run = (*in.runs)[indices[g]];
       fmt::print(out, "{:<{}}  {:<{}}  {:<{}}", scenario.name, scenario_width, run.law->name, law_width,
-                 run.method.label(), method_width);
+                 method_and_model(run), method_width);
       for (std::size_t p = 0; p < points.size(); ++p) {
         fmt::print(out, "  {:<{}}", cell_code((*in.outcomes)[indices[g + p]]), cell_width);
       }
@@ -469,6 +391,13 @@ void print_table(const ReportInput& in, std::FILE* out) {
   fmt::print(out,
              "conv@t: converged, settling time t; bounded: did not converge nor diverge; div@t: diverged at t; "
              "stall@t: step size collapsed at t; ^: the roll angle left (-pi/2, pi/2)\n");
+  for (std::size_t i = 0; i < in.region_jobs->size(); ++i) {
+    const RegionJob& job = (*in.region_jobs)[i];
+    const RegionResult& result = (*in.region_results)[i];
+    fmt::print(out, "region {}  {}  {}: {} of {} starts converged ({:.1f} %), {} rolled over\n", job.region->name,
+               job.law->name, job.point.label(), result.count(RegionVerdict::kConverged), result.cells.size(),
+               100.0 * result.converged_fraction(), result.count(RegionVerdict::kRolledOver));
+  }
 }
 
 }  // namespace lawrun

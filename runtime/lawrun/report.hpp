@@ -1,6 +1,7 @@
-// What lawrun writes about the runs: a JSON summary per run and for all runs, the Markdown report
-// (verdict tables, and per thesis design what happened and the derivation report's reason), and
-// a compact table for the terminal.
+// What lawrun writes about the runs: a JSON summary per run and for all runs (report_json.cpp),
+// the Markdown report (verdict tables, and per thesis design what happened and the derivation
+// report's reason; the robustness comparison, report_robustness.cpp; the regions of attraction,
+// report_region.cpp), and a compact table for the terminal.
 //
 // Nothing in the report's prose is written by hand about a law: every "converged", "diverged"
 // and the like is counted from the runs' verdicts, and the "why" is the design's sentence of the
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "lawrun/derivation_summary.hpp"
+#include "lawrun/region.hpp"
 #include "lawrun/runner.hpp"
 #include "lawrun/scenario.hpp"
 #include "output/json.hpp"
@@ -39,6 +41,9 @@ struct ReportInput {
   const std::vector<PlannedRun>* runs = nullptr;
   const std::vector<RunOutcome>* outcomes = nullptr;  // parallel to runs
   const std::vector<PlotSet>* plots = nullptr;
+  const std::vector<RegionJob>* region_jobs = nullptr;
+  const std::vector<RegionResult>* region_results = nullptr;  // parallel to region_jobs
+  const std::vector<PlotImage>* region_images = nullptr;      // parallel to region_jobs, or empty: no plots
 };
 
 // Writes `text` to `path` atomically (output/atomic_file.hpp). Throws std::system_error.
@@ -47,7 +52,8 @@ void write_text_file(const std::string& path, const std::string& text);
 // Writes run i as the next JSON value (an object).
 void write_run_json(lawsim::JsonWriter& json, const ReportInput& in, std::size_t i);
 
-// Writes out_dir/<stem>.json for every run and out_dir/summary.json with all of them.
+// Writes out_dir/<stem>.json for every run and out_dir/summary.json with all of them, the
+// robustness comparison and the regions of attraction.
 void write_json_files(const ReportInput& in, const std::string& out_dir);
 
 // The Markdown report.

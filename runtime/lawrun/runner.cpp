@@ -12,6 +12,7 @@
 #include "output/csv.hpp"
 #include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
+#include "simulation/input_bias.hpp"
 
 namespace lawrun {
 
@@ -39,11 +40,11 @@ Eigen::VectorXd swept_plant_params(const gen::PlantInfo& plant, const SweepPoint
 using lawsim::BoundLaw;
 using lawsim::BoundPlant;
 
-// The initial condition `ic`, given in the coordinates of `from`, in those of `to`.
-Eigen::VectorXd carry_over(const Scenario& scenario, const gen::PlantInfo& to, const SweepPoint& point,
+// The initial condition of `start` in the coordinates of `to`.
+Eigen::VectorXd carry_over(const RunStart& start, const gen::PlantInfo& to, const SweepPoint& point,
                            const Registry& registry) {
-  const gen::PlantInfo& from = *scenario.ic_plant;
-  const Eigen::Map<const Eigen::VectorXd> ic(scenario.ic.data(), static_cast<Eigen::Index>(scenario.ic.size()));
+  const gen::PlantInfo& from = *start.plant;
+  const Eigen::Map<const Eigen::VectorXd> ic(start.ic.data(), static_cast<Eigen::Index>(start.ic.size()));
   if (&from == &to) return ic;
 
   std::optional<Eigen::VectorXd> result;
@@ -61,9 +62,8 @@ Eigen::VectorXd carry_over(const Scenario& scenario, const gen::PlantInfo& to, c
       result = state;
       first = map;
     } else if ((state - *result).norm() > 1e-12 * (1.0 + result->norm())) {
-      throw InputError(fmt::format("scenario '{}': the design maps of '{}' and '{}' disagree at its initial "
-                                   "condition ({})",
-                                   scenario.name, first->law->name, map->law->name, point.text()));
+      throw InputError(fmt::format("{}: the design maps of '{}' and '{}' disagree at its initial condition ({})",
+                                   start.owner, first->law->name, map->law->name, point.text()));
     }
   }
   // Parsing has checked that a map connects the plants.
@@ -153,10 +153,12 @@ std::vector<std::string> csv_columns(const gen::LawInfo& law) {
                                     names_of(law.monitor_names, law.num_monitors));
 }
 
-RunOutcome execute(const RunRequest& r, std::FILE* csv) {
+namespace {
+
+template <class Plant>
+RunOutcome execute_on(const RunRequest& r, const Plant& plant, std::FILE* csv) {
   const gen::LawInfo& law = *r.law;
   const lawsim::LoopDims dims{law.plant->num_states, law.plant->num_inputs, law.num_ctrl_states};
-  const BoundPlant plant{law.plant->rhs, r.plant_params.data()};
   const BoundLaw bound_law{law.eval, r.law_params.data()};
   if (r.disturbance) {
     lawsim::ClosedLoop loop(dims, plant, bound_law, *r.disturbance);
@@ -166,35 +168,69 @@ RunOutcome execute(const RunRequest& r, std::FILE* csv) {
   return run_loop(loop, r, csv);
 }
 
-RunRequest make_request(const ScenarioFile& file, const Scenario& scenario, const gen::LawInfo& law,
-                        const SweepPoint& point, const MethodSpec& method, const Registry& registry) {
+}  // namespace
+
+RunOutcome execute(const RunRequest& r, std::FILE* csv) {
+  const gen::PlantInfo& plant = *r.law->plant;
+  const BoundPlant bound{plant.rhs, r.plant_params.data()};
+  if (r.input_bias) {
+    return execute_on(r, lawsim::BiasedPlant(bound, plant.num_inputs, r.input_bias->input, r.input_bias->value), csv);
+  }
+  return execute_on(r, bound, csv);
+}
+
+RunRequest make_base_request(const ScenarioFile& file, const RunStart& start, const gen::LawInfo& law,
+                             const SweepPoint& point, const MethodSpec& method, double duration,
+                             const std::optional<LawScale>& law_model, const Registry& registry) {
   const gen::PlantInfo& plant = *law.plant;
   RunRequest r;
   r.law = &law;
   r.plant_params = swept_plant_params(plant, point);
   r.law_params = swept(law.param_names, law.param_defaults, law.num_params, point);
-  r.x0 = carry_over(scenario, plant, point, registry);
-  // The law's own initial state for this sweep point's parameters (a thrust starts at g).
+  if (law_model) {
+    // Parsing has checked that the law and its plant both have the parameter.
+    const auto index_in = [&](const char* const* names, int count) {
+      return std::find_if(names, names + count, [&](const char* name) { return law_model->parameter == name; }) - names;
+    };
+    r.law_params[index_in(law.param_names, law.num_params)] =
+        law_model->factor * r.plant_params[index_in(plant.param_names, plant.num_params)];
+  }
+  r.x0 = carry_over(start, plant, point, registry);
+  // The law's own initial state for its parameters (a thrust starts at the law's g).
   r.c0 = Eigen::VectorXd::Zero(law.num_ctrl_states);
   if (law.ctrl_init) law.ctrl_init(r.law_params.data(), r.c0.data());
 
   r.sim.method = method.method;
   r.sim.sample_rate = method.sample_rate;
-  r.sim.t_end = scenario.duration;
+  r.sim.t_end = duration;
   r.sim.rtol = file.run.rtol;
   r.sim.atol = file.run.atol;
   r.sim.output_dt = file.run.output_dt;
   r.sim.max_steps = file.run.max_steps;
   r.sim.settle_threshold = file.run.settle_threshold;
   r.sim.divergence_bound = file.run.divergence_bound;
-
-  if (scenario.disturbance) {
-    const auto states = names_of(plant.state_names, plant.num_states);
-    const auto index = std::find(states.begin(), states.end(), scenario.disturbance->state) - states.begin();
-    r.disturbance = SineDisturbance{index, plant.num_states, scenario.disturbance->amplitude,
-                                    scenario.disturbance->frequency};
-  }
   r.roll_index = file.roles(plant).roll[0];
+  return r;
+}
+
+RunRequest make_request(const ScenarioFile& file, const Scenario& scenario, const gen::LawInfo& law,
+                        const SweepPoint& point, const MethodSpec& method, const std::optional<LawScale>& law_model,
+                        const Registry& registry) {
+  const RunStart start{fmt::format("scenario '{}'", scenario.name), scenario.ic_plant, scenario.ic};
+  RunRequest r = make_base_request(file, start, law, point, method, scenario.duration, law_model, registry);
+  const gen::PlantInfo& plant = *law.plant;
+  // Parsing has checked that the plant has the disturbed state and the biased input.
+  const auto index_of = [](const char* const* names, int count, const std::string& name) {
+    return static_cast<Eigen::Index>(std::find(names, names + count, name) - names);
+  };
+  if (scenario.disturbance) {
+    r.disturbance = SineDisturbance{index_of(plant.state_names, plant.num_states, scenario.disturbance->state),
+                                    plant.num_states, scenario.disturbance->amplitude, scenario.disturbance->frequency};
+  }
+  if (scenario.input_bias) {
+    r.input_bias = InputBias{index_of(plant.input_names, plant.num_inputs, scenario.input_bias->input),
+                             scenario.input_bias->value};
+  }
   return r;
 }
 
@@ -205,8 +241,12 @@ std::vector<PlannedRun> plan_runs(const ScenarioFile& file, const Registry& regi
     for (const auto& point : points) {
       for (const auto* law : scenario.laws) {
         for (const auto& method : scenario.methods) {
-          runs.push_back({&scenario, law, point, method, make_request(file, scenario, *law, point, method, registry),
-                          fmt::format("runs/{}/{}/{}__{}", scenario.name, point.label(), law->name, method.token())});
+          for (const auto& model : scenario.law_models()) {
+            std::string stem = fmt::format("runs/{}/{}/{}__{}", scenario.name, point.label(), law->name, method.token());
+            if (model) stem += "__" + model->token();
+            runs.push_back({&scenario, law, point, method, model,
+                            make_request(file, scenario, *law, point, method, model, registry), std::move(stem)});
+          }
         }
       }
     }
@@ -214,31 +254,36 @@ std::vector<PlannedRun> plan_runs(const ScenarioFile& file, const Registry& regi
   return runs;
 }
 
-std::vector<RunOutcome> execute_all(const std::vector<PlannedRun>& runs, const std::string& out_dir, int jobs) {
-  namespace fs = std::filesystem;
-  for (const auto& run : runs) fs::create_directories(fs::path(out_dir) / fs::path(run.stem).parent_path());
-
-  std::vector<RunOutcome> outcomes(runs.size());
-  std::vector<std::exception_ptr> failures(runs.size());
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& work) {
+  std::vector<std::exception_ptr> failures(count);
   std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
       try {
-        lawsim::AtomicFile csv((fs::path(out_dir) / (runs[i].stem + ".csv")).string());
-        outcomes[i] = execute(runs[i].request, csv.stream());
-        csv.commit();
+        work(i);
       } catch (...) {
         failures[i] = std::current_exception();
       }
     }
   };
-  std::vector<std::thread> workers;
-  const auto count = static_cast<std::size_t>(std::max(1, jobs));
-  for (std::size_t w = 0; w < std::min(count, runs.size()); ++w) workers.emplace_back(work);
-  for (auto& worker : workers) worker.join();
+  std::vector<std::thread> threads;
+  const auto wanted = static_cast<std::size_t>(std::max(1, jobs));
+  for (std::size_t w = 0; w < std::min(wanted, count); ++w) threads.emplace_back(worker);
+  for (auto& thread : threads) thread.join();
   for (const auto& failure : failures) {
     if (failure) std::rethrow_exception(failure);
   }
+}
+
+std::vector<RunOutcome> execute_all(const std::vector<PlannedRun>& runs, const std::string& out_dir, int jobs) {
+  namespace fs = std::filesystem;
+  for (const auto& run : runs) fs::create_directories(fs::path(out_dir) / fs::path(run.stem).parent_path());
+  std::vector<RunOutcome> outcomes(runs.size());
+  parallel_for(runs.size(), jobs, [&](std::size_t i) {
+    lawsim::AtomicFile csv((fs::path(out_dir) / (runs[i].stem + ".csv")).string());
+    outcomes[i] = execute(runs[i].request, csv.stream());
+    csv.commit();
+  });
   return outcomes;
 }
 

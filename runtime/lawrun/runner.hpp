@@ -1,22 +1,26 @@
 // Turning a scenario file into runs, and running them.
 //
-// plan_runs() expands every scenario over the sweep, its laws and its methods, resolving each
-// into a RunRequest: the parameter vectors with the swept values set by name (in the plant's and
-// the law's vector alike; a vector without that name is left alone), and the initial state in
-// the coordinates of the law's plant. An initial condition given in another plant's coordinates
-// is carried over by the generated design maps (DesignMapInfo): plant_state_from_design when it
-// is given on the design model and the law runs on the true plant, design_state_from_plant the
-// other way round, each evaluated with the true plant's parameters at that sweep point. When
-// several maps connect the two plants, all of them are evaluated and must agree.
+// plan_runs() expands every scenario over the sweep, its laws, its methods and its law models,
+// resolving each into a RunRequest: the parameter vectors with the swept values set by name (in
+// the plant's and the law's vector alike; a vector without that name is left alone), then the
+// law's value of a scaled parameter (LawScale) set to the factor times the plant's; and the
+// initial state in the coordinates of the law's plant. An initial condition given in another
+// plant's coordinates is carried over by the generated design maps (DesignMapInfo):
+// plant_state_from_design when it is given on the design model and the law runs on the true
+// plant, design_state_from_plant the other way round, each evaluated with the true plant's
+// parameters at that sweep point. When several maps connect the two plants, all of them are
+// evaluated and must agree.
 //
 // execute() simulates one request with lawsim's ClosedLoop and simulate(), streaming the output
 // rows into the CSV file, the metrics (metrics.hpp) and per-column extents (for the plots'
-// ranges); nothing of the trajectory is kept in memory.
+// ranges); nothing of the trajectory is kept in memory. An input bias wraps the plant in a
+// lawsim::BiasedPlant, so that the recorded input is the law's command.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -45,6 +49,12 @@ struct SineDisturbance {
   }
 };
 
+// A constant added to plant input `input` (lawsim::BiasedPlant).
+struct InputBias {
+  Eigen::Index input = 0;
+  double value = 0.0;
+};
+
 // One run, fully resolved.
 struct RunRequest {
   const gen::LawInfo* law = nullptr;
@@ -52,6 +62,7 @@ struct RunRequest {
   Eigen::VectorXd plant_params, law_params;
   lawsim::SimOptions sim;
   std::optional<SineDisturbance> disturbance;
+  std::optional<InputBias> input_bias;
   Eigen::Index roll_index = 0;             // the plant state checked against (-pi/2, pi/2)
 };
 
@@ -85,22 +96,44 @@ std::vector<std::string> csv_columns(const gen::LawInfo& law);
 // Simulates one request, writing its trajectory as CSV to `csv` unless that is nullptr.
 RunOutcome execute(const RunRequest& request, std::FILE* csv);
 
-// The request for `law` of `scenario` at `point` by `method`. Throws InputError when the design
-// maps between the plants disagree at the initial condition.
+// Where a run starts: `ic` in the coordinates of `plant`; `owner` names the scenario or region
+// in messages.
+struct RunStart {
+  std::string owner;
+  const gen::PlantInfo* plant = nullptr;
+  std::vector<double> ic;
+};
+
+// The unperturbed request for `law` from `start` at `point` by `method` for `duration`, the
+// law's parameter vector changed as `law_model` says (nullopt: the plant's values). Throws
+// InputError when the design maps between the plants disagree at the initial condition.
+RunRequest make_base_request(const ScenarioFile& file, const RunStart& start, const gen::LawInfo& law,
+                             const SweepPoint& point, const MethodSpec& method, double duration,
+                             const std::optional<LawScale>& law_model, const Registry& registry);
+
+// The request for `law` of `scenario` at `point` by `method` with `law_model`, under the
+// scenario's disturbance and input bias.
 RunRequest make_request(const ScenarioFile& file, const Scenario& scenario, const gen::LawInfo& law,
-                        const SweepPoint& point, const MethodSpec& method, const Registry& registry);
+                        const SweepPoint& point, const MethodSpec& method, const std::optional<LawScale>& law_model,
+                        const Registry& registry);
 
 struct PlannedRun {
   const Scenario* scenario = nullptr;
   const gen::LawInfo* law = nullptr;
   SweepPoint point;
   MethodSpec method;
+  std::optional<LawScale> law_model;  // nullopt: the law's model of the plant is exact
   RunRequest request;
-  std::string stem;  // "runs/<scenario>/<point>/<law>__<method>", relative to the output folder
+  // "runs/<scenario>/<point>/<law>__<method>[__<law model>]", relative to the output folder.
+  std::string stem;
 };
 
-// Every run of the file: scenario by scenario, then sweep point, law, method.
+// Every run of the file: scenario by scenario, then sweep point, law, method, law model.
 std::vector<PlannedRun> plan_runs(const ScenarioFile& file, const Registry& registry);
+
+// Calls work(i) for every i < count, `jobs` at a time. Rethrows the first failure (by index)
+// after all have ended.
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& work);
 
 // Runs them all, `jobs` at a time, writing out_dir/<stem>.csv for each (folders are created).
 // The outcomes are in the order of `runs`. Rethrows the first failure (I/O) after all have ended.

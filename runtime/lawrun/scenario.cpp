@@ -1,9 +1,7 @@
 #include "lawrun/scenario.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -11,6 +9,8 @@
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
+
+#include "lawrun/scenario_parse.hpp"
 
 namespace lawrun {
 
@@ -87,6 +87,31 @@ std::vector<SweepPoint> ScenarioFile::sweep_points() const {
   return points;
 }
 
+std::string LawScale::label() const { return fmt::format("law {} = {} × plant's", parameter, factor); }
+
+std::string LawScale::token() const { return fmt::format("law-{}-x{}", parameter, factor); }
+
+std::vector<std::optional<LawScale>> Scenario::law_models() const {
+  std::vector<std::optional<LawScale>> models{std::nullopt};
+  models.insert(models.end(), law_scales.begin(), law_scales.end());
+  return models;
+}
+
+std::vector<double> GridAxis::values() const {
+  std::vector<double> values;
+  for (int i = 0; i < count; ++i) {
+    // The ends exactly as written; count == 1 is the single value `from` (== to).
+    values.push_back(count == 1 || i == 0 ? from : i == count - 1 ? to : from + (to - from) * i / (count - 1));
+  }
+  return values;
+}
+
+std::size_t Region::grid_size() const {
+  std::size_t size = 1;
+  for (const auto& axis : axes) size *= static_cast<std::size_t>(axis.count);
+  return size;
+}
+
 const PlantRoles& ScenarioFile::roles(const gen::PlantInfo& plant) const {
   const auto it = std::find_if(plants.begin(), plants.end(), [&](const PlantRoles& r) { return r.plant == &plant; });
   if (it == plants.end()) throw std::logic_error(fmt::format("no roles for plant '{}'", plant.name));
@@ -94,155 +119,6 @@ const PlantRoles& ScenarioFile::roles(const gen::PlantInfo& plant) const {
 }
 
 namespace {
-
-// A checked view of one TOML table: every accessor marks its key as understood, and finish()
-// rejects any other key, so that a misspelt key is an error rather than silently ignored.
-class Table {
- public:
-  Table(const toml::table& table, const std::string& file, std::string path)
-      : table_(&table), file_(&file), path_(std::move(path)) {}
-
-  bool has(const std::string& key) const { return table_->contains(key); }
-
-  std::string string(const std::string& key) {
-    const auto value = require(key).value<std::string>();
-    if (!value) fail(key, "expected a string");
-    return *value;
-  }
-
-  std::optional<std::string> optional_string(const std::string& key) {
-    return has(key) ? std::optional<std::string>(string(key)) : std::nullopt;
-  }
-
-  double number(const std::string& key) { return finite_number(require(key), path(key)); }
-
-  double number_or(const std::string& key, double fallback) { return has(key) ? number(key) : fallback; }
-
-  long integer_or(const std::string& key, long fallback) {
-    if (!has(key)) return fallback;
-    const toml::node& node = require(key);
-    if (!node.is_integer()) fail(key, "expected an integer");
-    return static_cast<long>(*node.value<int64_t>());
-  }
-
-  std::vector<double> numbers(const std::string& key) {
-    std::vector<double> values;
-    const toml::array& items = array(key);
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      values.push_back(finite_number(*items.get(i), fmt::format("{}[{}]", path(key), i)));
-    }
-    return values;
-  }
-
-  std::vector<std::string> strings(const std::string& key) {
-    std::vector<std::string> values;
-    const toml::array& items = array(key);
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const auto value = items.get(i)->value<std::string>();
-      if (!value) fail_at(*items.get(i), fmt::format("{}[{}]", path(key), i), "expected a string");
-      values.push_back(*value);
-    }
-    return values;
-  }
-
-  Table table(const std::string& key) {
-    const toml::node& node = require(key);
-    if (!node.is_table()) fail(key, "expected a table");
-    return Table(*node.as_table(), *file_, path(key));
-  }
-
-  std::optional<Table> optional_table(const std::string& key) {
-    return has(key) ? std::optional<Table>(table(key)) : std::nullopt;
-  }
-
-  // An array of tables, [[key]] or [{...}, ...].
-  std::vector<Table> tables(const std::string& key) {
-    std::vector<Table> result;
-    const toml::array& items = array(key);
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const std::string item_path = fmt::format("{}[{}]", path(key), i);
-      if (!items.get(i)->is_table()) fail_at(*items.get(i), item_path, "expected a table");
-      result.emplace_back(*items.get(i)->as_table(), *file_, item_path);
-    }
-    return result;
-  }
-
-  // The keys in the order they appear in the file (toml++ keeps them sorted by name); all are
-  // marked as understood.
-  std::vector<std::string> keys() {
-    std::vector<std::pair<toml::source_position, std::string>> keyed;
-    for (const auto& [key, node] : *table_) keyed.emplace_back(key.source().begin, std::string(key.str()));
-    std::sort(keyed.begin(), keyed.end());
-    std::vector<std::string> names;
-    for (auto& entry : keyed) {
-      seen_.insert(entry.second);
-      names.push_back(std::move(entry.second));
-    }
-    return names;
-  }
-
-  void finish() const {
-    for (const auto& [key, node] : *table_) {
-      if (seen_.count(std::string(key.str())) == 0) fail_at(node, path(std::string(key.str())), "unknown key");
-    }
-  }
-
-  // At the key's value, or at the table when the key is absent.
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    const toml::node* node = table_->get(key);
-    fail_at(node != nullptr ? *node : *table_, path(key), problem);
-  }
-
-  [[noreturn]] void fail(const std::string& problem) const { fail_at(*table_, path_, problem); }
-
-  std::string path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
- private:
-  const toml::node& require(const std::string& key) {
-    const toml::node* node = table_->get(key);
-    if (node == nullptr) fail(fmt::format("missing key '{}'", path(key)));
-    seen_.insert(key);
-    return *node;
-  }
-
-  const toml::array& array(const std::string& key) {
-    const toml::node& node = require(key);
-    if (!node.is_array()) fail(key, "expected an array");
-    return *node.as_array();
-  }
-
-  double finite_number(const toml::node& node, const std::string& where) const {
-    const auto value = node.is_number() ? node.value<double>() : std::nullopt;
-    if (!value) fail_at(node, where, "expected a number");
-    if (!std::isfinite(*value)) fail_at(node, where, fmt::format("expected a finite number, got {}", *value));
-    return *value;
-  }
-
-  [[noreturn]] void fail_at(const toml::node& node, const std::string& where, const std::string& problem) const {
-    const auto line = node.source().begin.line;
-    const std::string at = line > 0 ? fmt::format("{}:{}", *file_, line) : *file_;
-    throw InputError(where.empty() ? fmt::format("{}: {}", at, problem) : fmt::format("{}: {}: {}", at, where, problem));
-  }
-
-  const toml::table* table_;
-  const std::string* file_;
-  std::string path_;
-  std::set<std::string> seen_;
-};
-
-MethodSpec parse_method(Table& t, const std::string& key, const std::string& text) {
-  constexpr std::string_view kSampled = "sampled:";
-  if (text == "dopri5") return MethodSpec{};
-  if (text.rfind(kSampled, 0) == 0) {
-    const std::string rate = text.substr(kSampled.size());
-    char* end = nullptr;
-    const double hz = std::strtod(rate.c_str(), &end);
-    if (!rate.empty() && end == rate.c_str() + rate.size() && std::isfinite(hz) && hz > 0.0) {
-      return MethodSpec{lawsim::Method::kSampled, hz};
-    }
-  }
-  t.fail(key, fmt::format("expected \"dopri5\" or \"sampled:HZ\" with HZ > 0, got \"{}\"", text));
-}
 
 RunSettings parse_run(Table& t) {
   RunSettings run;
@@ -283,11 +159,78 @@ PlantRoles parse_roles(Table& t, const gen::PlantInfo& plant) {
   return roles;
 }
 
-// Whether a design map connects the two plants (either way round).
-bool connected(const Registry& registry, const gen::PlantInfo& a, const gen::PlantInfo& b) {
-  return std::any_of(registry.design_maps.begin(), registry.design_maps.end(), [&](const gen::DesignMapInfo* map) {
-    return (map->law->plant == &a && map->true_plant == &b) || (map->law->plant == &b && map->true_plant == &a);
-  });
+// Checks that the plant of every law has a state or input (`what`) called `name`.
+void require_in_every_plant(Table& t, const std::string& key, const std::string& name, const Scenario& s,
+                            const std::string& what) {
+  for (const auto* law : s.laws) {
+    const gen::PlantInfo& plant = *law->plant;
+    const auto names = what == "state" ? names_of(plant.state_names, plant.num_states)
+                                       : names_of(plant.input_names, plant.num_inputs);
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      t.fail(key, fmt::format("plant '{}' of law '{}' has no {} '{}' (it has: {})", plant.name, law->name, what,
+                              name, join(names)));
+    }
+  }
+}
+
+DisturbanceSpec parse_disturbance(Table& t, const Scenario& s) {
+  DisturbanceSpec d;
+  d.state = t.string("state");
+  d.amplitude = t.number("amplitude");
+  d.frequency = t.number("frequency");
+  d.description = t.string("description");
+  require_in_every_plant(t, "state", d.state, s, "state");
+  t.finish();
+  return d;
+}
+
+InputBiasSpec parse_input_bias(Table& t, const Scenario& s) {
+  InputBiasSpec b;
+  b.input = t.string("input");
+  b.value = t.number("value");
+  b.description = t.string("description");
+  require_in_every_plant(t, "input", b.input, s, "input");
+  t.finish();
+  return b;
+}
+
+// law_scale = { eps = [0.8, 1.2] }: every law must have the parameter, and so must its plant,
+// whose value at the sweep point the factor multiplies.
+std::vector<LawScale> parse_law_scale(Table& t, const Scenario& s) {
+  std::vector<LawScale> scales;
+  for (const auto& name : t.keys()) {
+    const bool known = std::any_of(s.laws.begin(), s.laws.end(), [&](const gen::LawInfo* law) {
+      const auto params = names_of(law->param_names, law->num_params);
+      return std::count(params.begin(), params.end(), name) > 0;
+    });
+    if (!known) t.fail(name, fmt::format("unknown parameter '{}': no law of the scenario has it", name));
+    for (const auto* law : s.laws) {
+      const auto params = names_of(law->param_names, law->num_params);
+      const auto plant_params = names_of(law->plant->param_names, law->plant->num_params);
+      if (std::count(params.begin(), params.end(), name) == 0 ||
+          std::count(plant_params.begin(), plant_params.end(), name) == 0) {
+        t.fail(name, fmt::format("law '{}' has no parameter '{}' of its plant '{}' to scale (the plant's "
+                                 "parameters: {})",
+                                 law->name, name, law->plant->name,
+                                 plant_params.empty() ? std::string("none") : join(plant_params)));
+      }
+    }
+    const auto factors = t.numbers(name);
+    if (factors.empty()) t.fail(name, "expected a non-empty array of factors");
+    for (const double factor : factors) {
+      if (!(factor > 0.0)) t.fail(name, fmt::format("a factor must be positive, got {}", factor));
+      // Factor 1 is the nominal run, which every scenario has anyway.
+      if (factor == 1.0) t.fail(name, "factor 1 is the nominal run, which always runs");
+      const LawScale scale{name, factor};
+      if (std::find(scales.begin(), scales.end(), scale) != scales.end()) {
+        t.fail(name, fmt::format("factor {} is listed twice", factor));
+      }
+      scales.push_back(scale);
+    }
+  }
+  if (scales.empty()) t.fail("expected at least one parameter");
+  t.finish();
+  return scales;
 }
 
 class Parser {
@@ -307,8 +250,12 @@ class Parser {
     }
     for (auto& scenario : top.tables("scenario")) parse_scenario(scenario);
     if (file_.scenarios.empty()) top.fail("scenario", "expected at least one scenario");
+    if (top.has("region")) {
+      for (auto& region : top.tables("region")) file_.regions.push_back(parse_region(region, file_, registry_));
+    }
     check_sweep_names(top);
     parse_plots(top);
+    if (auto robustness = top.optional_table("robustness")) parse_robustness(*robustness);
     top.finish();
     return std::move(file_);
   }
@@ -329,16 +276,16 @@ class Parser {
   // Every swept parameter must exist in the plant or the law of some run, or the sweep would
   // silently repeat identical runs.
   void check_sweep_names(Table& top) {
+    std::vector<const gen::LawInfo*> laws;
+    for (const auto& scenario : file_.scenarios) laws.insert(laws.end(), scenario.laws.begin(), scenario.laws.end());
+    for (const auto& region : file_.regions) laws.insert(laws.end(), region.laws.begin(), region.laws.end());
     for (const auto& axis : file_.sweep) {
-      bool found = false;
-      for (const auto& scenario : file_.scenarios) {
-        for (const auto* law : scenario.laws) {
-          const auto params = names_of(law->param_names, law->num_params);
-          const auto plant_params = names_of(law->plant->param_names, law->plant->num_params);
-          found = found || std::count(params.begin(), params.end(), axis.name) > 0 ||
-                  std::count(plant_params.begin(), plant_params.end(), axis.name) > 0;
-        }
-      }
+      const bool found = std::any_of(laws.begin(), laws.end(), [&](const gen::LawInfo* law) {
+        const auto params = names_of(law->param_names, law->num_params);
+        const auto plant_params = names_of(law->plant->param_names, law->plant->num_params);
+        return std::count(params.begin(), params.end(), axis.name) > 0 ||
+               std::count(plant_params.begin(), plant_params.end(), axis.name) > 0;
+      });
       if (!found) {
         Table sweep = top.table("sweep");
         sweep.fail(axis.name, fmt::format("no plant or law of the scenarios has a parameter '{}'", axis.name));
@@ -347,51 +294,47 @@ class Parser {
   }
 
   void parse_plots(Table& top) {
-    const auto points = file_.sweep_points();
     auto plots = top.optional_table("plots");
     if (!plots) {
-      file_.plot_points.push_back(points.front());
+      file_.plot_points.push_back(file_.sweep_points().front());
       return;
     }
-    for (auto& entry : plots->tables("points")) {
-      SweepPoint point;
-      for (const auto& axis : file_.sweep) point.values.emplace_back(axis.name, entry.number(axis.name));
-      entry.finish();
-      if (std::find(points.begin(), points.end(), point) == points.end()) {
-        entry.fail(fmt::format("{} is not a point of the sweep", point.text()));
-      }
-      file_.plot_points.push_back(std::move(point));
-    }
+    file_.plot_points = parse_points(*plots, "points", file_);
     plots->finish();
+  }
+
+  void parse_robustness(Table& t) {
+    RobustnessSpec spec;
+    for (const auto& name : t.strings("scenarios")) {
+      const bool defined = std::any_of(file_.scenarios.begin(), file_.scenarios.end(),
+                                       [&](const Scenario& s) { return s.name == name; });
+      if (!defined) t.fail("scenarios", fmt::format("no scenario is named '{}'", name));
+      if (std::count(spec.scenarios.begin(), spec.scenarios.end(), name) > 0) {
+        t.fail("scenarios", fmt::format("scenario '{}' is listed twice", name));
+      }
+      spec.scenarios.push_back(name);
+    }
+    if (spec.scenarios.empty()) t.fail("scenarios", "expected at least one scenario");
+    spec.points = t.has("points") ? parse_points(t, "points", file_) : file_.sweep_points();
+    t.finish();
+    file_.robustness = std::move(spec);
   }
 
   void parse_scenario(Table& t) {
     Scenario s;
-    s.name = t.string("name");
-    const bool valid_name = !s.name.empty() && std::all_of(s.name.begin(), s.name.end(), [](char ch) {
-      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
-    });
-    if (!valid_name) t.fail("name", fmt::format("'{}' is not a folder name ([A-Za-z0-9_-]+)", s.name));
-    for (const auto& other : file_.scenarios) {
-      if (other.name == s.name) t.fail("name", fmt::format("scenario '{}' is defined twice", s.name));
-    }
+    std::vector<std::string> taken;
+    for (const auto& other : file_.scenarios) taken.push_back(other.name);
+    s.name = parse_name(t, taken, "scenario");
     s.title = t.string("title");
     s.figures = t.string("figures");
     s.design = t.string("design");
     s.notes = t.optional_string("notes").value_or("");
+    s.ic_plant = &parse_ic_plant(t, registry_);
+    s.ic = parse_ic(t, *s.ic_plant);
 
-    const std::string ic_plant = t.string("ic_coordinates");
-    s.ic_plant = registry_.find_plant(ic_plant);
-    if (s.ic_plant == nullptr) t.fail("ic_coordinates", fmt::format("unknown plant '{}'", ic_plant));
-    s.ic = t.numbers("ic");
-    if (static_cast<int>(s.ic.size()) != s.ic_plant->num_states) {
-      t.fail("ic", fmt::format("expected {} values (the states of plant '{}': {}), got {}", s.ic_plant->num_states,
-                               ic_plant, join(names_of(s.ic_plant->state_names, s.ic_plant->num_states)),
-                               s.ic.size()));
-    }
-
-    parse_laws(t, s);
-    s.methods.clear();
+    auto laws = parse_laws(t, file_, registry_, *s.ic_plant);
+    s.laws = std::move(laws.laws);
+    s.absent_laws = std::move(laws.absent);
     const auto method_texts = t.has("methods") ? t.strings("methods") : std::vector<std::string>{"dopri5"};
     for (const auto& text : method_texts) {
       const MethodSpec method = parse_method(t, "methods", text);
@@ -406,8 +349,7 @@ class Parser {
       t.fail("plot_method", "must be one of the scenario's methods");
     }
 
-    s.duration = t.number_or("duration", file_.run.duration);
-    if (!(s.duration > 0.0)) t.fail("duration", fmt::format("must be positive, got {}", s.duration));
+    s.duration = parse_duration(t, file_.run);
     // Output rows are spaced output_dt apart; this bounds each CSV file at about 100 000 rows.
     if (s.duration / file_.run.output_dt > 1e5) {
       t.fail(t.has("duration") ? "duration" : "name",
@@ -415,59 +357,10 @@ class Parser {
                          file_.run.output_dt));
     }
     if (auto d = t.optional_table("disturbance")) s.disturbance = parse_disturbance(*d, s);
+    if (auto b = t.optional_table("input_bias")) s.input_bias = parse_input_bias(*b, s);
+    if (auto scale = t.optional_table("law_scale")) s.law_scales = parse_law_scale(*scale, s);
     t.finish();
     file_.scenarios.push_back(std::move(s));
-  }
-
-  void parse_laws(Table& t, Scenario& s) {
-    const auto add = [&](const std::string& key, const std::string& name) {
-      const gen::LawInfo* law = registry_.find_law(name);
-      if (law == nullptr) {
-        std::vector<std::string> known;
-        for (const auto* l : registry_.laws) known.emplace_back(l->name);
-        t.fail(key, fmt::format("unknown law '{}' (known: {})", name, join(known)));
-      }
-      if (std::find(s.laws.begin(), s.laws.end(), law) != s.laws.end()) {
-        t.fail(key, fmt::format("law '{}' is listed twice", name));
-      }
-      if (law->plant != s.ic_plant && !connected(registry_, *law->plant, *s.ic_plant)) {
-        t.fail(key, fmt::format("law '{}' runs on plant '{}', and no design map connects it to plant '{}' of "
-                                "the initial condition",
-                                name, law->plant->name, s.ic_plant->name));
-      }
-      const bool has_roles = std::any_of(file_.plants.begin(), file_.plants.end(),
-                                         [&](const PlantRoles& r) { return r.plant == law->plant; });
-      if (!has_roles) t.fail(key, fmt::format("plant '{}' of law '{}' has no [plants.{}] table", law->plant->name, name, law->plant->name));
-      s.laws.push_back(law);
-    };
-    for (const auto& name : t.strings("laws")) add("laws", name);
-    if (t.has("optional_laws")) {
-      for (const auto& name : t.strings("optional_laws")) {
-        if (registry_.find_law(name) != nullptr) {
-          add("optional_laws", name);
-        } else {
-          s.absent_laws.push_back(name);
-        }
-      }
-    }
-    if (s.laws.empty()) t.fail("laws", "expected at least one law");
-  }
-
-  DisturbanceSpec parse_disturbance(Table& t, const Scenario& s) {
-    DisturbanceSpec d;
-    d.state = t.string("state");
-    d.amplitude = t.number("amplitude");
-    d.frequency = t.number("frequency");
-    d.description = t.string("description");
-    for (const auto* law : s.laws) {
-      const auto states = names_of(law->plant->state_names, law->plant->num_states);
-      if (std::find(states.begin(), states.end(), d.state) == states.end()) {
-        t.fail("state", fmt::format("plant '{}' of law '{}' has no state '{}' (it has: {})", law->plant->name,
-                                    law->name, d.state, join(states)));
-      }
-    }
-    t.finish();
-    return d;
   }
 
   const Registry& registry_;

@@ -1,5 +1,7 @@
 // lawrun's scenario file: which laws to run from which initial condition, over which parameter
-// sweep, by which methods (examples/pvtol/scenarios.toml documents the format).
+// sweep, by which methods, under which perturbations (parameter mismatch, disturbance, input
+// bias); which grids of initial states estimate a region of attraction; what the robustness
+// section of the report compares (examples/pvtol/scenarios.toml documents the format).
 //
 // Parsing checks everything against the generated registry before anything runs: unknown keys,
 // unknown laws or plants, initial conditions of the wrong length, non-finite numbers, parameters
@@ -100,6 +102,26 @@ struct DisturbanceSpec {
   std::string description;
 };
 
+// A modelling error the law does not know of: the law's value of a plant parameter is `factor`
+// times the plant's at each sweep point (law_scale = { eps = [0.8, 1.2] }). Each factor is one
+// run beside the nominal one, in which the law's model is exact.
+struct LawScale {
+  std::string parameter;
+  double factor = 1.0;
+
+  std::string label() const;  // for people: "law eps = 0.8 × plant's"
+  std::string token() const;  // for file names: "law-eps-x0.8"
+  bool operator==(const LawScale& other) const { return parameter == other.parameter && factor == other.factor; }
+};
+
+// An unknown constant actuator offset: the plant receives u + value on input `input`, while the
+// law and the recorded input are the law's command.
+struct InputBiasSpec {
+  std::string input;
+  double value = 0.0;
+  std::string description;
+};
+
 struct Scenario {
   std::string name;     // [A-Za-z0-9_-]+, a folder name
   std::string title;
@@ -114,6 +136,47 @@ struct Scenario {
   MethodSpec plot_method;
   double duration = 0.0;
   std::optional<DisturbanceSpec> disturbance;
+  std::optional<InputBiasSpec> input_bias;
+  std::vector<LawScale> law_scales;  // in file order; each is a run beside the nominal one
+
+  // The law models of each (law, method, point): nullopt (exact) first, then law_scales.
+  std::vector<std::optional<LawScale>> law_models() const;
+};
+
+// One state of a region's grid: `count` equally spaced values from `from` to `to`.
+struct GridAxis {
+  std::string state;
+  int index = 0;  // into the state of the region's ic plant
+  double from = 0.0;
+  double to = 0.0;
+  int count = 1;
+
+  std::vector<double> values() const;
+};
+
+// A region-of-attraction estimate ([[region]]): every law started from every point of a grid
+// over three initial states (the others as in `ic`), by one method, at the listed sweep points.
+struct Region {
+  std::string name;  // [A-Za-z0-9_-]+, a folder name
+  std::string title;
+  std::string notes;
+  const gen::PlantInfo* ic_plant = nullptr;
+  std::vector<double> ic;          // the states off the grid; all 0 unless given
+  std::array<GridAxis, 3> axes{};  // the first varies slowest; the picture has a panel per value of the third
+  std::vector<const gen::LawInfo*> laws;
+  std::vector<std::string> absent_laws;
+  MethodSpec method;
+  double duration = 0.0;
+  std::vector<SweepPoint> points;
+
+  std::size_t grid_size() const;
+};
+
+// What the report's robustness section compares: the runs of these scenarios, per law, at these
+// sweep points ([robustness]).
+struct RobustnessSpec {
+  std::vector<std::string> scenarios;  // names of the file's scenarios
+  std::vector<SweepPoint> points;
 };
 
 struct RunSettings {
@@ -133,10 +196,13 @@ struct ScenarioFile {
   std::vector<SweepPoint> plot_points;
   std::vector<PlantRoles> plants;
   std::vector<Scenario> scenarios;
+  std::vector<Region> regions;
+  std::optional<RobustnessSpec> robustness;
 
   // Every combination of the sweep's values, the first axis varying slowest.
   std::vector<SweepPoint> sweep_points() const;
-  // The roles of a plant that some scenario's law runs on (parsing guarantees they exist).
+  // The roles of a plant that some scenario's or region's law runs on (parsing guarantees they
+  // exist).
   const PlantRoles& roles(const gen::PlantInfo& plant) const;
 };
 

@@ -1,0 +1,74 @@
+// Region-of-attraction estimates ([[region]] of the scenario file): every law of a region is run
+// from every point of its grid of initial states, at each of its sweep points, and each run gets
+// a short verdict. One CSV file per law and sweep point holds the grid's verdicts, never a
+// trajectory (there are thousands of runs).
+//
+// Verdict of one start (region_verdict()):
+//   converged          the run converged (metrics.hpp: |x| below the settle threshold at the end,
+//                      having stayed below it since the settling time) and the roll angle stayed
+//                      inside (-pi/2, pi/2) throughout
+//   rolled_over        the roll angle reached +-pi/2 at some point (the aircraft on its side),
+//                      whatever came after; a start with |theta0| >= pi/2 is one at t = 0
+//   bounded, diverged, step_size_collapsed   as the run's own verdict (metrics.hpp)
+//
+// The estimate is what it is: a sample of the region on a grid. A converged grid point says
+// nothing of the states between it and its neighbours, and the verdict depends on the run's
+// duration (a slow start may be counted as not converged).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lawrun/runner.hpp"
+#include "lawrun/scenario.hpp"
+
+namespace lawrun {
+
+enum class RegionVerdict { kConverged, kRolledOver, kBounded, kDiverged, kStepSizeCollapsed };
+
+// "converged", "rolled_over", "bounded", "diverged", "step_size_collapsed".
+const char* to_string(RegionVerdict verdict);
+
+RegionVerdict region_verdict(const RunOutcome& outcome);
+
+// One region's runs of one law at one sweep point.
+struct RegionJob {
+  const Region* region = nullptr;
+  const gen::LawInfo* law = nullptr;
+  SweepPoint point;
+  std::vector<std::array<double, 3>> starts;  // the grid values, first axis slowest
+  std::vector<RunRequest> requests;           // parallel to starts; no output rows
+  std::string stem;  // "regions/<region>/<point>/<law>", relative to the output folder
+};
+
+struct RegionCell {
+  RegionVerdict verdict = RegionVerdict::kBounded;
+  std::optional<double> settling_time;  // when converged
+  double max_abs_roll = 0.0;
+};
+
+struct RegionResult {
+  std::vector<RegionCell> cells;  // parallel to the job's starts
+
+  std::size_t count(RegionVerdict verdict) const;
+  double converged_fraction() const;  // 0 for an empty grid
+};
+
+// Every region's jobs: region by region, then sweep point, law. Throws InputError when design
+// maps disagree at a start (so that nothing has been written yet).
+std::vector<RegionJob> plan_regions(const ScenarioFile& file, const Registry& registry);
+
+// Runs every start of the job, `jobs` at a time.
+RegionResult run_region(const RegionJob& job, int jobs);
+
+// The CSV header: the three grid states with "0" appended (x0, y0, theta0), verdict,
+// settling_time (empty unless converged), max_abs_<roll state>.
+std::vector<std::string> region_columns(const RegionJob& job, const ScenarioFile& file);
+
+// Writes out_dir/<stem>.csv (the folder is created).
+void write_region_csv(const RegionJob& job, const RegionResult& result, const ScenarioFile& file,
+                      const std::string& out_dir);
+
+}  // namespace lawrun
