@@ -315,11 +315,12 @@ std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const st
                                   {"tolerance", fmt::format("{:.3g}", 1e-6 * step)}});
     }
     // Panels of 420 pixels in at most four columns, a strip under them for the legend and the
-    // colour box; a grid point is drawn about as wide as its cell.
+    // colour box; a grid point is drawn about as wide as its cell (a point size of 1 is about 6
+    // pixels in pngcairo).
     const int columns = std::min(slices.count, 4);
     const int rows = (slices.count + columns - 1) / columns;
     const int width = 420 * columns;
-    const int height = 70 + 400 * rows + 90;
+    const int height = 70 + 400 * rows + 130;
     const int cell_pixels = 330 / std::max(region.axes[0].count, region.axes[1].count);
     const auto fraction = [](int pixels, int of) { return fmt::format("{:.4f}", static_cast<double>(pixels) / of); };
     const std::string title =
@@ -343,12 +344,12 @@ std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const st
         {"height", std::to_string(height)},
         {"left", fraction(60, width)},
         {"right", fraction(width - 20, width)},
-        {"bottom", fraction(150, height)},
+        {"bottom", fraction(180, height)},
         {"top", fraction(height - 60, height)},
         {"xspacing", fraction(60, width)},
-        {"yspacing", fraction(70, height)},
-        {"legend_bottom", fraction(60, height)},
-        {"colorbox_bottom", fraction(25, height)},
+        {"yspacing", fraction(90, height)},
+        {"legend_bottom", fraction(110, height)},
+        {"colorbox_bottom", fraction(55, height)},
         {"colorbox_height", fraction(12, height)},
         {"panels", panels},
     };

@@ -72,26 +72,38 @@ void write_law(std::string& md, const ReportInput& in, const gen::LawInfo& law) 
   fmt::format_to(out, "### `{}`\n\nConverged with the roll angle inside (−π/2, π/2) in {} of {} runs (every sweep "
                       "point, condition and method).",
                  law.name, converged, runs.size());
-  // Which (condition, method) pairs failed somewhere, so that no failure hides behind the count.
+  // Where it did not, by condition: the methods that failed at the same sweep points together,
+  // so that no failure hides behind the count.
   std::vector<std::string> failures;
   for (const auto& row : rows) {
+    std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // points -> methods
     for (const auto& method : methods) {
-      std::size_t failed = 0, total = 0;
+      std::vector<std::string> failed;
+      std::size_t total = 0;
       for (const auto i : runs) {
         const PlannedRun& run = (*in.runs)[i];
         if (run.scenario != row.scenario || !(run.law_model == row.law_model) || !(run.method == method)) continue;
         ++total;
         const RunOutcome& o = (*in.outcomes)[i];
-        if (o.verdict.kind != VerdictKind::kConverged || o.roll_left_band) ++failed;
+        if (o.verdict.kind != VerdictKind::kConverged || o.roll_left_band) failed.push_back(run.point.text());
       }
-      if (failed > 0) {
-        failures.push_back(
-            fmt::format("{}, {} ({} of {})", condition_of(*row.scenario, row.law_model), method.label(), failed, total));
+      if (failed.empty()) continue;
+      const std::string points = failed.size() == total ? "at every sweep point" : "at " + join(failed, "; ");
+      const auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == points; });
+      if (group == groups.end()) {
+        groups.push_back({points, {method.label()}});
+      } else {
+        group->second.push_back(method.label());
       }
     }
+    for (const auto& [points, failed_methods] : groups) {
+      failures.push_back(fmt::format("- {} — {}: {}\n", condition_of(*row.scenario, row.law_model),
+                                     join(failed_methods), points));
+    }
   }
-  if (!failures.empty()) fmt::format_to(out, " Not converged: {}.", join(failures));
-  md += "\n\n| condition | scenario | sweep |";
+  md += failures.empty() ? "\n\n" : " Not converged:\n\n";
+  for (const auto& line : failures) md += line;
+  md += "\n| condition | scenario | sweep |";
   for (const auto& m : methods) fmt::format_to(out, " {} |", m.label());
   md += "\n|---|---|---|";
   for (std::size_t k = 0; k < methods.size(); ++k) md += "---|";

@@ -26,9 +26,9 @@ std::vector<std::string> names_of(const char* const* names, int count) {
   return count > 0 ? std::vector<std::string>(names, names + count) : std::vector<std::string>();
 }
 
-std::string join(const std::vector<std::string>& items) {
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
   std::string text;
-  for (const auto& item : items) text += (text.empty() ? "" : ", ") + item;
+  for (std::size_t i = 0; i < items.size(); ++i) text += (i == 0 ? "" : separator) + items[i];
   return text;
 }
 

@@ -57,8 +57,8 @@ std::vector<const T*> until_null(const T* const* list) {
 
 // A generated list of names as strings (none when count is 0, where the list may be nullptr).
 std::vector<std::string> names_of(const char* const* names, int count);
-// "a, b, c".
-std::string join(const std::vector<std::string>& items);
+// "a, b, c", or the items with another separator.
+std::string join(const std::vector<std::string>& items, const std::string& separator = ", ");
 
 // A simulation method as the file spells it: "dopri5" or "sampled:HZ".
 struct MethodSpec {
