@@ -18,10 +18,11 @@ target_compile_definitions(lawsim_cli_tests PRIVATE LAWSIM_FIXTURE_EXE="$<TARGET
 add_dependencies(lawsim_cli_tests lawsim_fixture)
 gtest_discover_tests(lawsim_cli_tests)
 
-# lawrun: its library against the generated registry (scenario files, metrics, and the real
-# laws' behaviour), and its command line.
+# lawrun: its library against the generated registry (scenario files, perturbations, region
+# grids, metrics, the report's sections, and the real laws' behaviour), and its command line.
 if(TARGET lawrun)
-  add_executable(lawrun_tests test_lawrun_scenario.cpp test_lawrun_metrics.cpp test_lawrun_laws.cpp)
+  add_executable(lawrun_tests test_lawrun_scenario.cpp test_lawrun_metrics.cpp test_lawrun_laws.cpp
+    test_lawrun_perturbations.cpp test_lawrun_region.cpp)
   target_link_libraries(lawrun_tests PRIVATE lawrun_lib GTest::gtest_main lawgen_warnings)
   target_compile_definitions(lawrun_tests PRIVATE LAWRUN_SCENARIOS="${LAWGEN_EXAMPLES_DIR}/pvtol/scenarios.toml")
   gtest_discover_tests(lawrun_tests)

@@ -95,6 +95,15 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(text.find(from), from.size(), to);
 }
 
+// A region table's "converged" cells: "<n> of <total> | <percent> %".
+std::string fmt_fraction(double converged, double total) {
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(1);
+  text << static_cast<int>(converged) << " of " << static_cast<int>(total) << " | " << 100.0 * converged / total << " %";
+  return text.str();
+}
+
 TEST_F(LawrunCli, AnUnknownKeyIsRejectedWithoutOutput) {
   expect_rejected(replaced(kGoodScenario, "duration = 15.0", "duration = 15.0\nspeed = 2"),
                   "scenarios.toml:3: run.speed: unknown key");
@@ -123,6 +132,87 @@ TEST_F(LawrunCli, AMissingDerivationReportIsRejectedWithoutOutput) {
   expect_rejected(kGoodScenario, "cannot read the derivation report");
 }
 
+TEST_F(LawrunCli, ABadLawScaleIsRejectedWithoutOutput) {
+  expect_rejected(std::string(kGoodScenario) + "law_scale = { eps = [0.8] }\n",
+                  "scenarios.toml:17: scenario[0].law_scale.eps: unknown parameter 'eps': no law of the scenario has it");
+}
+
+TEST_F(LawrunCli, ABadInputBiasIsRejectedWithoutOutput) {
+  expect_rejected(std::string(kGoodScenario) + "input_bias = { input = \"u9\", value = 0.5, description = \"d\" }\n",
+                  "scenarios.toml:17: scenario[0].input_bias.input: plant 'chain6' of law 'chain6.thesis_bs_derived' has "
+                  "no input 'u9'");
+}
+
+// A region on the chain: its displacements x1, x3 and its angle x5 on a grid of
+// 3 x 3 x 2 starts, the second slice beyond pi/2.
+constexpr const char* kRegion = R"(
+[[region]]
+name = "roa"
+title = "the chain from a grid"
+ic_coordinates = "chain6"
+grid = { x1 = { from = -1.0, to = 1.0, count = 3 }, x3 = { from = -1.0, to = 1.0, count = 3 }, x5 = { from = 0.0, to = 1.6, count = 2 } }
+laws = ["chain6.thesis_bs_derived"]
+)";
+
+TEST_F(LawrunCli, ABadRegionIsRejectedWithoutOutput) {
+  expect_rejected(std::string(kGoodScenario) + replaced(kRegion, "count = 2 }", "count = 0 }"),
+                  "scenarios.toml:22: region[0].grid.x5.count: expected 1 to 10000 values, got 0");
+}
+
+TEST_F(LawrunCli, AMissingRegionTemplateIsRejectedWithoutOutput) {
+  fs::create_directories(dir_ / "templates");
+  write_file(dir_ / "templates" / "figures.gp.mustache", "# no figures\n");
+  write_file(scenarios(), std::string(kGoodScenario) + kRegion);
+  const Result r = run({"--templates", (dir_ / "templates").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("region.gp.mustache: cannot read the region plot template"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+TEST_F(LawrunCli, RobustnessAndRegionsAreWrittenToTheReportTheJsonAndTheGridCsv) {
+  write_file(scenarios(), std::string(kGoodScenario) + kRegion + R"(
+[[scenario]]
+name = "bs_bias"
+title = "backstepping with an input bias"
+figures = "4.16-4.17"
+design = "3.3"
+ic_coordinates = "chain6"
+ic = [0.0, 0.0, 0.18, 0.0, 0.0, 0.0]
+laws = ["chain6.thesis_bs_derived"]
+input_bias = { input = "u2", value = 0.5, description = "an offset" }
+
+[robustness]
+scenarios = ["bs", "bs_bias"]
+)");
+  const Result r = run({"--no-plots"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("region roa  chain6.thesis_bs_derived  nominal: "), std::string::npos) << r.out;
+
+  const std::string grid = read_file(out() / "regions" / "roa" / "nominal" / "chain6.thesis_bs_derived.csv");
+  EXPECT_EQ(grid.rfind("x10,x30,x50,verdict,settling_time,max_abs_x5\n", 0), 0u) << grid;
+  EXPECT_EQ(std::count(grid.begin(), grid.end(), '\n'), 1 + 18);
+
+  const auto summary = testjson::parse(read_file(out() / "summary.json"));
+  const auto& region = summary["regions"].items.at(0);
+  EXPECT_EQ(region["points"].number, 18.0);
+  EXPECT_EQ(region["converged"].number + region["rolled_over"].number + region["bounded"].number +
+                region["diverged"].number + region["step_size_collapsed"].number,
+            18.0);
+  EXPECT_TRUE(region["image"].is_null()) << "no plots were asked for";
+  const auto& rows = summary["robustness"]["runs"].items;
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1]["condition"].string, "input bias 0.5 on u2 (an offset)");
+  const auto biased = testjson::parse(read_file(out() / "runs" / "bs_bias" / "nominal" /
+                                                "chain6.thesis_bs_derived__dopri5.json"));
+  EXPECT_EQ(biased["input_bias"]["value"].number, 0.5);
+
+  const std::string report = read_file(out() / "report.md");
+  EXPECT_NE(report.find("## Robustness"), std::string::npos);
+  EXPECT_NE(report.find("| input bias 0.5 on u2 (an offset) | `bs_bias` | nominal parameters | "), std::string::npos)
+      << report;
+  EXPECT_NE(report.find(fmt_fraction(region["converged"].number, 18.0)), std::string::npos) << report;
+}
+
 TEST_F(LawrunCli, WithoutGnuplotEverythingButThePlotsIsWritten) {
   write_file(scenarios(), kGoodScenario);
   const Result r = run({"--gnuplot", (dir_ / "no-such-gnuplot").string()});
@@ -143,6 +233,17 @@ TEST_F(LawrunCli, WithoutGnuplotEverythingButThePlotsIsWritten) {
   EXPECT_NE(report.find("`chain6.thesis_bs_derived` on `chain6`: dopri5: converged in 1 of 1"), std::string::npos)
       << report;
   EXPECT_NE(r.out.find("conv@9.53"), std::string::npos) << r.out;
+}
+
+TEST_F(LawrunCli, WithGnuplotTheRegionPictureIsWritten) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  write_file(scenarios(), std::string(kGoodScenario) + kRegion);
+  const Result r = run();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path png = out() / "plots" / "region_roa_nominal_chain6.thesis_bs_derived.png";
+  EXPECT_TRUE(fs::exists(png) && fs::file_size(png) > 0) << png;
+  EXPECT_NE(read_file(out() / "report.md").find("](plots/region_roa_nominal_chain6.thesis_bs_derived.png)"),
+            std::string::npos);
 }
 
 TEST_F(LawrunCli, WithGnuplotTheFiguresAreWritten) {
