@@ -282,12 +282,17 @@ void write_design(std::string& md, const ReportInput& in, const std::string& des
   }
   std::vector<std::string> names;
   for (const auto* s : scenarios) names.push_back(fmt::format("`{}`", s->name));
-  fmt::format_to(out, "What the runs show (scenarios {}; every sweep point and method):\n\n", join(names));
+  // The perturbed runs (disturbance, input bias, a scaled law parameter) would blur what the
+  // design does as designed; they are in the scenarios' tables and the robustness section.
+  fmt::format_to(out,
+                 "What the runs show (scenarios {}; every sweep point and method; unperturbed runs only: no "
+                 "disturbance, no input bias, the law's model exact):\n\n",
+                 join(names));
   const auto select = [&](auto&& keep) {
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < in.runs->size(); ++i) {
       const PlannedRun& run = (*in.runs)[i];
-      if (run.scenario->design == design && keep(run)) indices.push_back(i);
+      if (run.scenario->design == design && unperturbed(run) && keep(run)) indices.push_back(i);
     }
     return indices;
   };

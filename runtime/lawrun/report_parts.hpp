@@ -37,6 +37,11 @@ void append_unique(std::vector<T>& items, const T& item) {
   if (std::find(items.begin(), items.end(), item) == items.end()) items.push_back(item);
 }
 
+// Whether the run is as designed: no disturbance, no input bias, the law's model exact.
+inline bool unperturbed(const PlannedRun& run) {
+  return !run.law_model && !run.scenario->disturbance && !run.scenario->input_bias;
+}
+
 // The perturbations of a scenario's run with `law_model` in words: the law model, the
 // disturbance and the input bias; "nominal" when there is none (report_robustness.cpp).
 std::string condition_of(const Scenario& scenario, const std::optional<LawScale>& law_model);

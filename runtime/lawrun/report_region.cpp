@@ -111,7 +111,7 @@ void write_regions_json(lawsim::JsonWriter& j, const ReportInput& in) {
       j.end_object();
     }
     j.end_array();
-    j.key("points").integer(static_cast<long long>(result.cells.size()));
+    j.key("starts").integer(static_cast<long long>(result.cells.size()));  // grid points
     for (const auto verdict : kVerdicts) j.key(to_string(verdict)).integer(static_cast<long long>(result.count(verdict)));
     j.key("converged_fraction").number(result.converged_fraction());
     j.key("median_settling_time").number(median_settling(result));

@@ -194,7 +194,7 @@ scenarios = ["bs", "bs_bias"]
 
   const auto summary = testjson::parse(read_file(out() / "summary.json"));
   const auto& region = summary["regions"].items.at(0);
-  EXPECT_EQ(region["points"].number, 18.0);
+  EXPECT_EQ(region["starts"].number, 18.0);
   EXPECT_EQ(region["converged"].number + region["rolled_over"].number + region["bounded"].number +
                 region["diverged"].number + region["step_size_collapsed"].number,
             18.0);

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "lawrun/region.hpp"
 #include "lawrun/runner.hpp"
 #include "lawrun/scenario.hpp"
 #include "lawrun_registry.hpp"
@@ -187,6 +188,11 @@ TEST(LawrunScenario, TheShippedScenarioFileParsesAndPlans) {
   EXPECT_GE(file.scenarios.size(), 5u);
   // plan_runs also evaluates every design map at every initial condition (they must agree).
   EXPECT_FALSE(lawrun::plan_runs(file, registry()).empty());
+  // Issue #5's robustness comparison and region of attraction are part of the default job.
+  ASSERT_TRUE(file.robustness.has_value());
+  EXPECT_FALSE(file.robustness->scenarios.empty());
+  ASSERT_FALSE(file.regions.empty());
+  EXPECT_FALSE(lawrun::plan_regions(file, registry()).empty());
 }
 
 }  // namespace
