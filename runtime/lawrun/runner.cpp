@@ -40,6 +40,11 @@ Eigen::VectorXd swept_plant_params(const gen::PlantInfo& plant, const SweepPoint
 using lawsim::BoundLaw;
 using lawsim::BoundPlant;
 
+// The position of `name` among a generated list of names (parsing has checked that it is there).
+Eigen::Index index_of(const char* const* names, int count, const std::string& name) {
+  return static_cast<Eigen::Index>(std::find(names, names + count, name) - names);
+}
+
 // The initial condition of `start` in the coordinates of `to`.
 Eigen::VectorXd carry_over(const RunStart& start, const gen::PlantInfo& to, const SweepPoint& point,
                            const Registry& registry) {
@@ -188,12 +193,9 @@ RunRequest make_base_request(const ScenarioFile& file, const RunStart& start, co
   r.plant_params = swept_plant_params(plant, point);
   r.law_params = swept(law.param_names, law.param_defaults, law.num_params, point);
   if (law_model) {
-    // Parsing has checked that the law and its plant both have the parameter.
-    const auto index_in = [&](const char* const* names, int count) {
-      return std::find_if(names, names + count, [&](const char* name) { return law_model->parameter == name; }) - names;
-    };
-    r.law_params[index_in(law.param_names, law.num_params)] =
-        law_model->factor * r.plant_params[index_in(plant.param_names, plant.num_params)];
+    const std::string& name = law_model->parameter;
+    r.law_params[index_of(law.param_names, law.num_params, name)] =
+        law_model->factor * r.plant_params[index_of(plant.param_names, plant.num_params, name)];
   }
   r.x0 = carry_over(start, plant, point, registry);
   // The law's own initial state for its parameters (a thrust starts at the law's g).
@@ -219,10 +221,6 @@ RunRequest make_request(const ScenarioFile& file, const Scenario& scenario, cons
   const RunStart start{fmt::format("scenario '{}'", scenario.name), scenario.ic_plant, scenario.ic};
   RunRequest r = make_base_request(file, start, law, point, method, scenario.duration, law_model, registry);
   const gen::PlantInfo& plant = *law.plant;
-  // Parsing has checked that the plant has the disturbed state and the biased input.
-  const auto index_of = [](const char* const* names, int count, const std::string& name) {
-    return static_cast<Eigen::Index>(std::find(names, names + count, name) - names);
-  };
   if (scenario.disturbance) {
     r.disturbance = SineDisturbance{index_of(plant.state_names, plant.num_states, scenario.disturbance->state),
                                     plant.num_states, scenario.disturbance->amplitude, scenario.disturbance->frequency};
