@@ -13,20 +13,20 @@
 #include "lawrun/runner.hpp"
 #include "lawrun/scenario.hpp"
 #include "lawrun_registry.hpp"
+#include "scenario_parsing.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/input_bias.hpp"
 #include "simulation/simulate.hpp"
 
 namespace {
 
-using Eigen::VectorXd;
-using lawrun::InputError;
-using lawrun::ScenarioFile;
+using lawrun_test::error_of;
+using lawrun_test::expect_error;
+using lawrun_test::parse;
+using lawrun_test::registry;
 
-const lawrun::Registry& registry() {
-  static const lawrun::Registry r = lawrun_test::generated_registry();
-  return r;
-}
+using Eigen::VectorXd;
+using lawrun::ScenarioFile;
 
 // The [sweep] and [plants] tables, then one flat-law scenario on the aircraft with `keys` as its
 // last lines; `after` follows the scenario. The scenario's table starts at line kScenarioLine.
@@ -41,31 +41,6 @@ design = "flat"
 ic_coordinates = "pvtol"
 ic = [1.0, 0.0, 0.5, 0.0, 0.2, 0.0]
 laws = )" + laws + "\nmethods = [\"dopri5\", \"sampled:100\"]\n" + keys + after;
-}
-
-// The line of `text` on which `needle` first appears (1-based).
-int line_of(const std::string& text, const std::string& needle) {
-  const auto at = text.find(needle);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-}
-
-ScenarioFile parse(const std::string& text) { return lawrun::parse_scenario_text(text, "test.toml", registry()); }
-
-std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// Expects parsing `text` to fail with "test.toml:<line of `at`>: <part>...".
-void expect_error(const std::string& text, const std::string& at, const std::string& part) {
-  const std::string error = error_of(text);
-  const std::string prefix = "test.toml:" + std::to_string(line_of(text, at)) + ": ";
-  EXPECT_EQ(error.rfind(prefix, 0), 0u) << "error: '" << error << "', expected it to start with '" << prefix << "'";
-  EXPECT_NE(error.find(part), std::string::npos) << "error: '" << error << "', expected '" << part << "'";
 }
 
 TEST(LawrunLawScale, EachFactorIsOneMoreRunLabelledInItsFileName) {

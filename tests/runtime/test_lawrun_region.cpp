@@ -18,20 +18,20 @@
 #include "lawrun/runner.hpp"
 #include "lawrun/scenario.hpp"
 #include "lawrun_registry.hpp"
+#include "scenario_parsing.hpp"
 #include "subprocess.hpp"
 
 namespace {
 
+using lawrun_test::error_of;
+using lawrun_test::expect_error;
+using lawrun_test::parse;
+using lawrun_test::registry;
+
 namespace fs = std::filesystem;
 
-using lawrun::InputError;
 using lawrun::RegionVerdict;
 using lawrun::ScenarioFile;
-
-const lawrun::Registry& registry() {
-  static const lawrun::Registry r = lawrun_test::generated_registry();
-  return r;
-}
 
 // One flat scenario (the file needs one) and a region whose grid is `grid` and whose other keys
 // are `keys`: flat_bs by dopri5 from x0 = 0.5, y0 = 0.3 at theta0 = 0 (converges) and 1.6
@@ -57,28 +57,6 @@ ic_coordinates = "pvtol"
 ic = [0.0, 0.0, 0.0, 0.1, 0.0, 0.0]
 laws = ["pvtol.flat_bs"]
 )" + grid + "\n" + keys;
-}
-
-ScenarioFile parse(const std::string& text) { return lawrun::parse_scenario_text(text, "test.toml", registry()); }
-
-std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-// Expects "test.toml:<line>: ...<part>..." where <line> is that of the first `at` in `text`.
-void expect_error(const std::string& text, const std::string& at, const std::string& part) {
-  const std::string error = error_of(text);
-  const auto pos = text.find(at);
-  ASSERT_NE(pos, std::string::npos) << at;
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
-  const std::string prefix = "test.toml:" + std::to_string(line) + ": ";
-  EXPECT_EQ(error.rfind(prefix, 0), 0u) << "error: '" << error << "', expected it to start with '" << prefix << "'";
-  EXPECT_NE(error.find(part), std::string::npos) << "error: '" << error << "', expected '" << part << "'";
 }
 
 TEST(LawrunRegion, ParsesTheGridInFileOrderWithTheDocumentedDefaults) {

@@ -12,16 +12,15 @@
 #include "lawrun/runner.hpp"
 #include "lawrun/scenario.hpp"
 #include "lawrun_registry.hpp"
+#include "scenario_parsing.hpp"
 
 namespace {
 
-using lawrun::InputError;
-using lawrun::ScenarioFile;
+using lawrun_test::error_of;
+using lawrun_test::parse;
+using lawrun_test::registry;
 
-const lawrun::Registry& registry() {
-  static const lawrun::Registry r = lawrun_test::generated_registry();
-  return r;
-}
+using lawrun::ScenarioFile;
 
 // A valid backstepping scenario, on the design model and on the aircraft: `top` goes before it,
 // `scenario_keys` into its table.
@@ -36,18 +35,6 @@ ic_coordinates = "chain6"
 ic = [0.0, 0.0, 0.18, 0.0, 0.0, 0.0]
 laws = ["chain6.thesis_bs_derived", "pvtol.thesis_bs_derived"]
 )" + scenario_keys;
-}
-
-ScenarioFile parse(const std::string& text) { return lawrun::parse_scenario_text(text, "test.toml", registry()); }
-
-// The message of the InputError that parsing `text` throws ("" if it does not throw).
-std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(LawrunScenario, AValidFileGetsTheDocumentedDefaults) {
