@@ -2,7 +2,6 @@
 // small harness the plant-level behaviour tests share.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -15,6 +14,7 @@
 
 #include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
+#include "simulation/input_bias.hpp"
 #include "simulation/simulate.hpp"
 
 namespace lawgen_test {
@@ -28,9 +28,9 @@ struct Run {
   lawsim::SimOptions options;
   // Additive disturbance on the plant's state derivative, d(t, x, dx); empty for none.
   std::function<void(double, const double*, double*)> disturbance;
-  // Constant offsets the plant adds to the law's inputs (an actuator's trim error), by input
-  // index; empty for none.
-  std::map<int, double> input_bias;
+  // A constant offset the plant adds to one of the law's inputs (an actuator's trim error).
+  int bias_input = 0;
+  double bias = 0.0;
 };
 
 template <class Info>
@@ -56,13 +56,7 @@ lawsim::Summary simulate(const Run<LawInfo>& r) {
   const std::vector<double> pp = params_of(plant, plant.num_params, plant.param_names, plant.param_defaults, r.plant_set);
   const std::vector<double> lp = params_of(law, law.num_params, law.param_names, law.param_defaults, r.law_set);
   lawsim::LoopDims dims{plant.num_states, plant.num_inputs, law.num_ctrl_states};
-  const lawsim::BoundPlant bound{plant.rhs, pp.data()};
-  std::vector<double> biased(static_cast<size_t>(plant.num_inputs));
-  const auto f = [&](const double* x, const double* u, double* x_dot) {
-    std::copy(u, u + plant.num_inputs, biased.begin());
-    for (const auto& [i, b] : r.input_bias) biased.at(static_cast<size_t>(i)) += b;
-    bound(x, biased.data(), x_dot);
-  };
+  const lawsim::BiasedPlant f(lawsim::BoundPlant{plant.rhs, pp.data()}, plant.num_inputs, r.bias_input, r.bias);
   const lawsim::BoundLaw h{law.eval, lp.data()};
   Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(r.x0.data(), static_cast<Eigen::Index>(r.x0.size()));
   Eigen::VectorXd c0 = Eigen::VectorXd::Zero(law.num_ctrl_states);

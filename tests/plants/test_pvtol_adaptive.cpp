@@ -14,7 +14,8 @@ constexpr double kHalfPi = 1.5707963267948966;
 
 lawgen_test::Run<LawInfo> biased_run(const Ic& ic, double eps, double g, double b, const char* law) {
   auto r = flat_run(ic, eps, g, law);
-  r.input_bias = {{1, b}};
+  r.bias_input = 1;  // u2
+  r.bias = b;
   r.options.method = lawsim::Method::kSampled;  // sign() switches: run as on hardware
   r.options.sample_rate = 1000;
   return r;
