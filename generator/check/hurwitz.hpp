@@ -1,8 +1,14 @@
 // Stability of a linear(ized) closed loop x' = A x, decided exactly: the characteristic polynomial
-// det(sI - A) in rational arithmetic and its Routh array. Every root has negative real part iff
-// the first column of the Routh array is positive throughout; otherwise the number of sign changes
-// counts the roots in the right half-plane (when no first-column entry vanishes; a vanishing one
-// means roots on or symmetric about the imaginary axis, reported as "not Hurwitz").
+// det(sI - A) in rational arithmetic, and its roots located exactly, with multiplicity, in the open
+// left half-plane, on the imaginary axis and in the open right half-plane:
+//   p = q * r with q = gcd(p(s), p(-s)): q holds every root that has its mirror image -z as a root
+//   too (the imaginary axis among them); r has none, so Routh's array of r has no zero row, and a
+//   zero pivot is replaced by eps -> 0+ (the signs are exact limits). q(s) = s^k Q(s^2); its axis
+//   roots are k plus twice the negative real roots of Q (Sturm sequences of Q's square-free
+//   parts); q's other roots come in pairs z, -z, one on each side.
+// No floating-point number enters a count. A root on the axis makes the linearization inconclusive
+// (Lyapunov's indirect method decides nothing there); a root in the right half-plane proves the
+// equilibrium unstable.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -13,13 +19,17 @@
 namespace lawgen {
 
 struct HurwitzResult {
-  bool hurwitz = false;
+  bool hurwitz = false;                  // every root in the open left half-plane
   std::vector<GiNaC::numeric> charpoly;  // monic, highest degree first
-  std::vector<GiNaC::numeric> routh_first_column;
-  // Counted by Routh's sign changes, or from the numerical roots when Routh's array degenerates.
-  int right_half_plane_roots = -1;
-  std::vector<std::pair<double, double>> roots;  // numerical (re, im), sorted by decreasing real part
-  std::string summary() const;      // e.g. "Hurwitz: s^2 + 2*s + 1" or "2 roots in the right half-plane"
+  int left_half_plane_roots = 0;         // exact counts, with multiplicity
+  int imaginary_axis_roots = 0;
+  int right_half_plane_roots = 0;
+  std::vector<std::pair<double, double>> roots;  // numerical (re, im) for the report only, by decreasing real part
+
+  // No root to the right, some on the axis: the linearization decides nothing.
+  bool inconclusive() const { return right_half_plane_roots == 0 && imaginary_axis_roots > 0; }
+  // e.g. "characteristic polynomial s^2 + 2*s + 1: Hurwitz; roots -1, -1".
+  std::string summary() const;
 };
 
 // `a` must hold rational numbers only.

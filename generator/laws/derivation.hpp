@@ -33,8 +33,15 @@ struct LawCheck {
   std::string model;  // plant or design model name
   std::string what;
   bool holds = false;
-  bool decided = true;  // false when the linearization does not exist (|s|^(1/2)) or was not computed
+  bool decided = true;  // false when the linearization does not exist (|s|^(1/2)), was not computed,
+                        // or has roots on the imaginary axis and none to the right (inconclusive)
   std::string detail;
+  std::string at;       // the parameter point, e.g. "eps = 0.1, g = 1"
+  std::string verdict;  // short: "Hurwitz", "unstable: 1 root(s) in the right half-plane", ...
+  // The same check at every point of the declared parameter range (the parameters' check_at
+  // values, crossed), when the law depends on any.
+  std::vector<LawCheck> range;
+  std::string range_axes;  // e.g. "g ∈ {1, 9.81} × eps ∈ {0.01, 0.1, 0.5, 1}"
 };
 
 // An unknown constant of the true plant (step kind `unknown`). From that step on the design works

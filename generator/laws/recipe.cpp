@@ -1,5 +1,6 @@
 #include "laws/recipe.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "check/definiteness.hpp"
@@ -87,7 +88,9 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
   // extension is g, not 0).
   GiNaC::exmap origin;
   for (const auto& s : states) origin[s] = 0;
-  for (size_t i = 0; i < law.ctrl_state.size(); ++i) origin[law.ctrl_state[i]] = exact_value(law.ctrl_init[i]);
+  for (size_t i = 0; i < law.ctrl_state.size(); ++i)
+    origin[law.ctrl_state[i]] = i < law.ctrl_init_expr.size() ? substitute(law.ctrl_init_expr[i], values).normal()
+                                                              : ex(exact_value(law.ctrl_init[i]));
   const ex w = GiNaC::wild(0);
   bool switching = false, smooth = true;
   for (auto& f : field) {
@@ -103,6 +106,7 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
     c.holds = false;
     c.decided = false;
     c.detail = "not differentiable at the origin (|s|^(1/2) terms); not linearized";
+    c.verdict = "not linearizable";
     return c;
   }
   std::string offset;
@@ -113,16 +117,72 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
   if (!offset.empty()) {
     c.holds = false;
     c.detail = "the origin is not an equilibrium of the closed loop: " + offset + " there";
+    c.verdict = "not an equilibrium";
     return c;
   }
   try {
     const HurwitzResult h = routh_hurwitz(jacobian_at(field, states, origin));
     c.holds = h.hurwitz;
+    c.decided = !h.inconclusive();
     c.detail = h.summary() + (switching ? " (switching terms sign(.) excluded)" : "");
+    c.verdict = h.hurwitz ? "Hurwitz"
+                : h.right_half_plane_roots > 0
+                    ? "unstable: " + std::to_string(h.right_half_plane_roots) + " root(s) in the right half-plane"
+                    : "inconclusive: " + std::to_string(h.imaginary_axis_roots) + " root(s) on the imaginary axis";
   } catch (const std::invalid_argument& e) {
     c.holds = false;
     c.decided = false;
     c.detail = std::string("not decided: ") + e.what();
+    c.verdict = "not decided";
+  }
+  return c;
+}
+
+// "eps = 0.1, g = 1": the values of the plant parameters in `field`'s symbols at `values`.
+std::string point_text(const Project& project, const std::vector<ex>& field, const GiNaC::exmap& values) {
+  std::string text;
+  for (const auto& plant : project.plants)
+    for (const auto& p : plant.params) {
+      auto it = values.find(p.symbol);
+      if (it == values.end() || std::none_of(field.begin(), field.end(), [&](const ex& f) { return f.has(p.symbol); }))
+        continue;
+      const std::string value = GiNaC::is_a<GiNaC::numeric>(it->second)
+                                    ? format_number(GiNaC::ex_to<GiNaC::numeric>(it->second).to_double())
+                                    : emit::to_text(it->second);
+      text += (text.empty() ? "" : ", ") + p.name + " = " + value;
+    }
+  return text;
+}
+
+// `linear_check` at the defaults, and at every point of the declared parameter range (the
+// crossed `check_at` values of the plant parameters the closed loop depends on).
+LawCheck range_check(const Project& project, const Law& law, const std::string& which, const GiNaC::exmap& values) {
+  std::vector<ex> states, field;
+  closed_loop(law, states, field);
+  for (const auto& init : law.ctrl_init_expr) field.push_back(init);
+  LawCheck c = linear_check(law, which, values);
+  c.at = point_text(project, field, values);
+  std::vector<std::pair<ex, std::vector<double>>> axes;
+  for (const auto& plant : project.plants)
+    for (const auto& p : plant.params)
+      if (!p.check_at.empty() && std::any_of(field.begin(), field.end(), [&](const ex& f) { return f.has(p.symbol); }))
+        axes.push_back({p.symbol, p.check_at});
+  if (axes.empty()) return c;
+  for (const auto& [symbol, at] : axes) {
+    std::string values_text;
+    for (double v : at) values_text += (values_text.empty() ? "" : ", ") + format_number(v);
+    c.range_axes += (c.range_axes.empty() ? "" : " × ") + symbol_name(symbol) + " ∈ {" + values_text + "}";
+  }
+  std::vector<size_t> index(axes.size(), 0);
+  for (;;) {
+    GiNaC::exmap at = values;
+    for (size_t a = 0; a < axes.size(); ++a) at[axes[a].first] = exact_value(axes[a].second[index[a]]);
+    LawCheck point = linear_check(law, which, at);
+    point.at = point_text(project, field, at);
+    c.range.push_back(std::move(point));
+    size_t a = 0;
+    while (a < axes.size() && ++index[a] == axes[a].second.size()) index[a++] = 0;
+    if (a == axes.size()) break;
   }
   return c;
 }
@@ -325,8 +385,7 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
   }
 
   for (size_t i = 0; i < laws.size(); ++i) {
-    GiNaC::exmap values = d.param_values;
-    record.law_checks.push_back(linear_check(laws[i], which[i], values));
+    record.law_checks.push_back(range_check(project, laws[i], which[i], d.param_values));
     record.laws.push_back(laws[i].qualified_name());
   }
 

@@ -23,6 +23,8 @@ struct Parameter {
   bool positive = false;  // must be > 0 (masses, gains)
   bool nonzero = false;   // must be != 0 (eps: the thesis' transforms divide by it)
   Location where;         // where it was declared, for error messages
+  // The parameter range every stability verdict is also computed over (`check_at = [...]`).
+  std::vector<double> check_at;
 };
 
 // The exact rational a decimal default stands for ("0.1" -> 1/10): the shortest decimal that

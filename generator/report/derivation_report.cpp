@@ -51,6 +51,51 @@ std::vector<std::string> unique_eqs(const DesignRecord& d, Verdict v, bool only_
   return out;
 }
 
+// The points of a law's parameter range grouped by verdict, in first-seen order.
+std::vector<std::pair<std::string, std::vector<const LawCheck*>>> range_groups(const LawCheck& lc) {
+  std::vector<std::pair<std::string, std::vector<const LawCheck*>>> groups;
+  for (const auto& p : lc.range) {
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == p.verdict; });
+    if (it == groups.end()) groups.push_back({p.verdict, {&p}});
+    else it->second.push_back(&p);
+  }
+  return groups;
+}
+
+std::string points_text(const std::vector<const LawCheck*>& points) {
+  std::vector<std::string> at;
+  for (const auto* p : points) at.push_back(p->at);
+  return join(at, "; ", "; ");
+}
+
+// What the linearization at the origin says of `lc`'s law on its model, at the defaults and over
+// the declared parameter range, e.g. "stabilizes pvtol (linearization at the origin, eps = 0.1,
+// g = 1; over the 8 points of the declared range: Hurwitz at 4 (...), unstable: ... at 4 (...))".
+std::string stability_phrase(const LawCheck& lc) {
+  const std::string head = lc.detail.substr(0, lc.detail.find(';'));
+  const std::string at = lc.at.empty() ? "" : " at " + lc.at;
+  std::string s = !lc.decided ? "is not decided by its linearization at the origin on " + lc.model + at + " (" + head +
+                                    "): the simulations decide"
+                  : lc.holds  ? "stabilizes " + lc.model + " (linearization at the origin" + at + ")"
+                              : "does not stabilize " + lc.model + " (linearization at the origin" + at + ": " + head + ")";
+  if (!lc.range.empty()) {
+    const auto groups = range_groups(lc);
+    std::vector<std::string> parts;
+    for (const auto& [verdict, points] : groups)
+      parts.push_back(groups.size() == 1 ? verdict + " at every one"
+                                         : verdict + " at " + std::to_string(points.size()) + " (" + points_text(points) + ")");
+    s += "; over the " + std::to_string(lc.range.size()) + " points of the declared range " + lc.range_axes + ": " +
+         join(parts, ", ", " and ");
+  }
+  return s;
+}
+
+const LawCheck* find_check(const DesignRecord& d, const std::string& law, const std::string& model) {
+  for (const auto& lc : d.law_checks)
+    if (lc.law == law && lc.model == model) return &lc;
+  return nullptr;
+}
+
 std::string verdict_sentence(const DesignRecord& d) {
   std::vector<std::string> parts;
   bool has_final = false;
@@ -72,9 +117,8 @@ std::string verdict_sentence(const DesignRecord& d) {
   if (!dnf.empty()) parts.push_back("stability claims that do not follow: " + join(dnf, ", ", " and "));
   for (const auto& c : d.claims)
     if (c.kind == "stable")
-      parts.push_back(std::string("the ") + (c.law == "thesis" ? "printed" : "derived") + " law " +
-                      (c.verdict == Verdict::Agrees ? "stabilizes " : "does not stabilize ") + c.model +
-                      " (linearization at the origin)");
+      if (const LawCheck* lc = find_check(d, c.law, c.model))
+        parts.push_back(std::string("the ") + (c.law == "thesis" ? "printed" : "derived") + " law " + stability_phrase(*lc));
   if (parts.empty()) parts.push_back("every displayed equation agrees with the derivation");
   return design_name(d) + ": " + join(parts, "; ", "; ") + ".";
 }
@@ -85,13 +129,7 @@ std::string verdict_sentence(const DesignRecord& d) {
 std::string checks_sentence(const DesignRecord& d) {
   std::vector<std::string> parts;
   for (const auto& lc : d.law_checks) {
-    const std::string law = std::string("the ") + (lc.law == "thesis" ? "printed" : "derived") + " law";
-    if (!lc.decided)
-      parts.push_back(law + " on " + lc.model + " has no linearization at the origin (" +
-                      lc.detail.substr(0, lc.detail.find(';')) + "): the simulations decide");
-    else
-      parts.push_back(law + (lc.holds ? " stabilizes " : " does not stabilize ") + lc.model +
-                      " (linearization at the origin" + (lc.holds ? "" : ": " + lc.detail.substr(0, lc.detail.find(';'))) + ")");
+    parts.push_back(std::string("the ") + (lc.law == "thesis" ? "printed" : "derived") + " law " + stability_phrase(lc));
   }
   parts.insert(parts.end(), d.findings.begin(), d.findings.end());
   return d.title + ": " + join(parts, "; ", "; ");
@@ -152,11 +190,20 @@ std::string derivation_report(const Project& project, const emit::TemplateSet& t
                                   {"difference", math(c.difference_tex)},
                                   {"verdict", verdict_name(c.verdict)},
                                   {"note", text(c.note)}});
-    for (const auto& lc : d.law_checks)
-      checks.push_back(mstch::map{{"law", lc.law == "thesis" ? std::string("as printed") : std::string("as derived")},
+    for (const auto& lc : d.law_checks) {
+      const std::string law = lc.law == "thesis" ? "as printed" : "as derived";
+      checks.push_back(mstch::map{{"law", law},
                                   {"model", lc.model},
-                                  {"result", std::string(!lc.decided ? "undecided" : lc.holds ? "holds" : "fails")},
+                                  {"at", text(lc.at.empty() ? "defaults" : "defaults: " + lc.at)},
+                                  {"result", text(lc.verdict)},
                                   {"detail", text(lc.detail)}});
+      for (const auto& [verdict, points] : range_groups(lc))
+        checks.push_back(mstch::map{{"law", law},
+                                    {"model", lc.model},
+                                    {"at", text(points_text(points))},
+                                    {"result", text(verdict)},
+                                    {"detail", text("at " + points.front()->at + ": " + points.front()->detail)}});
+    }
     for (const auto& a : d.assumptions) assumptions.push_back(a);
     for (const auto& l : d.laws) laws.push_back(l);
     designs.push_back(mstch::map{{"name", design_name(d)},

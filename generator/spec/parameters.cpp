@@ -40,6 +40,15 @@ Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope
     p.positive = t.boolean("positive", false);
     p.nonzero = t.boolean("nonzero", false);
     latex = t.optional_string("latex").value_or("");
+    if (t.has("check_at")) {
+      p.check_at = t.numbers("check_at");
+      for (double v : p.check_at) {
+        Parameter at = p;
+        at.value = v;
+        at.where = t.where("check_at");
+        validate_parameter(at);
+      }
+    }
     t.finish();
   } else {
     p.value = table.number(name);

@@ -1,6 +1,7 @@
 // Reading parameter declarations, shared by plant specs and recipes:
 //   name = 0.1
 //   name = { value = 0.1, description = "...", positive = true, nonzero = true, latex = "\\epsilon" }
+//            (optional: check_at = [0.01, 0.1, 1], the range stability verdicts are computed over)
 // A `--set name=value` override replaces the value; the result is validated.
 #pragma once
 

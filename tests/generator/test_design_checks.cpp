@@ -3,6 +3,9 @@
 // zero dynamics and coordinate changes.
 #include <gtest/gtest.h>
 
+#include <random>
+#include <tuple>
+
 #include "check/definiteness.hpp"
 #include "check/hurwitz.hpp"
 #include "check/identity.hpp"
@@ -114,6 +117,79 @@ TEST(RouthHurwitz, KnownPolynomials) {
   EXPECT_EQ(r.right_half_plane_roots, 2);
   EXPECT_FALSE(routh_hurwitz(std::vector<N>{1, 0, 1}).hurwitz);  // s^2 + 1: on the axis
   EXPECT_FALSE(routh_hurwitz(std::vector<N>{1, 0, -10}).hurwitz);  // ASMC's zero dynamics
+}
+
+// The counts (left, axis, right) that routh_hurwitz gives for the monic polynomial `p`.
+std::tuple<int, int, int> root_counts(const std::vector<GiNaC::numeric>& p) {
+  const HurwitzResult r = routh_hurwitz(p);
+  return {r.left_half_plane_roots, r.imaginary_axis_roots, r.right_half_plane_roots};
+}
+
+TEST(RouthHurwitz, DoubleZeroRootIsInconclusive) {
+  using N = GiNaC::numeric;
+  // s^2 (s + 1)^4: the shape of the FOSMC linearization with its sign terms dropped.
+  const HurwitzResult r = routh_hurwitz(std::vector<N>{1, 4, 6, 4, 1, 0, 0});
+  EXPECT_FALSE(r.hurwitz);
+  EXPECT_TRUE(r.inconclusive());
+  EXPECT_EQ(root_counts(r.charpoly), std::make_tuple(4, 2, 0));
+  EXPECT_NE(r.summary().find("inconclusive by linearization"), std::string::npos) << r.summary();
+  EXPECT_EQ(root_counts({1, 0, 0}), std::make_tuple(0, 2, 0));  // s^2
+}
+
+TEST(RouthHurwitz, ZeroRowsAndZeroPivots) {
+  using N = GiNaC::numeric;
+  EXPECT_EQ(root_counts({1, 0, 3, 0, 2}), std::make_tuple(0, 4, 0));  // (s^2 + 1)(s^2 + 2): a zero row
+  EXPECT_EQ(root_counts({1, 0, 0, 0, -1}), std::make_tuple(1, 2, 1));  // (s^2 + 1)(s - 1)(s + 1)
+  EXPECT_EQ(root_counts({1, 1, 2, 2, 3}), std::make_tuple(2, 0, 2));   // a zero pivot, no zero row
+  EXPECT_EQ(root_counts({1, 2, 2, 4, 1, 2}), std::make_tuple(1, 4, 0));  // (s + 2)(s^2 + 1)^2
+  EXPECT_EQ(root_counts({1, 0, -2, 0, 1}), std::make_tuple(2, 0, 2));  // (s - 1)^2 (s + 1)^2
+  EXPECT_FALSE(routh_hurwitz(std::vector<N>{1, 0, 3, 0, 2}).hurwitz);
+  EXPECT_TRUE(routh_hurwitz(std::vector<N>{1, 0, 3, 0, 2}).inconclusive());
+  EXPECT_FALSE(routh_hurwitz(std::vector<N>{1, 0, 0, 0, -1}).inconclusive());  // a right root decides
+}
+
+// Polynomials built from known exact roots (real, complex pairs, imaginary pairs, zero, repeated
+// and mirrored): the counts must be exactly the construction's.
+TEST(RouthHurwitz, RandomPolynomialsFromKnownRoots) {
+  using N = GiNaC::numeric;
+  std::mt19937 rng(20261217);
+  std::uniform_int_distribution<int> kind(0, 4), value(1, 4), sign(0, 1), count(1, 6);
+  const GiNaC::symbol s("s");
+  for (int trial = 0; trial < 300; ++trial) {
+    GiNaC::ex poly = 1;
+    int left = 0, axis = 0, right = 0;
+    const int factors = count(rng);
+    for (int f = 0; f < factors; ++f) {
+      const int a = value(rng), b = value(rng), side = sign(rng) ? 1 : -1;
+      switch (kind(rng)) {
+        case 0:  // a real root +-a
+          poly *= s + side * a;
+          (side > 0 ? left : right) += 1;
+          break;
+        case 1:  // a complex pair (+-a +- ib)
+          poly *= (s + side * a) * (s + side * a) + b * b;
+          (side > 0 ? left : right) += 2;
+          break;
+        case 2:  // an imaginary pair +-ib
+          poly *= s * s + b * b;
+          axis += 2;
+          break;
+        case 3:  // a root at zero
+          poly *= s;
+          axis += 1;
+          break;
+        default:  // a mirrored real pair +-a
+          poly *= s * s - a * a;
+          left += 1;
+          right += 1;
+      }
+    }
+    poly = poly.expand();
+    const int n = poly.degree(s);
+    std::vector<N> p;
+    for (int k = n; k >= 0; --k) p.push_back(GiNaC::ex_to<N>(poly.coeff(s, k)));
+    EXPECT_EQ(root_counts(p), std::make_tuple(left, axis, right)) << poly;
+  }
 }
 
 TEST(Negativity, QuadraticFormsAndSlidingTerms) {

@@ -169,3 +169,50 @@ TEST(Errata, SummaryStatesWhichPrintedLawsAreWrongOrUnrealizable) {
 
 }  // namespace
 }  // namespace lawgen
+
+namespace lawgen {
+namespace {
+
+// The linearization check of the law named `qualified` (a design's law_checks parallel its laws).
+const LawCheck& law_check(const std::string& qualified) {
+  for (const auto& d : project().designs)
+    for (size_t i = 0; i < d.laws.size(); ++i)
+      if (d.laws[i] == qualified) return d.law_checks.at(i);
+  throw std::runtime_error("no law check of " + qualified);
+}
+
+// The verdict of `lc` at the range point whose text is `at`.
+std::string verdict_at(const LawCheck& lc, const std::string& at) {
+  for (const auto& p : lc.range)
+    if (p.at == at) return p.verdict;
+  return "no point '" + at + "'";
+}
+
+// Linearization verdicts over the declared range g in {1, 9.81} x eps in {0.01, 0.1, 0.5, 1}: the
+// dropped-g slips show at g = 9.81 only, and the sign terms' double zero root is inconclusive.
+TEST(StabilityOverTheRange, FosmcIsInconclusiveAtGOneAndUnstableAtGravity) {
+  const LawCheck& fosmc = law_check("pvtol.thesis_fosmc_derived");
+  EXPECT_FALSE(fosmc.decided);
+  EXPECT_EQ(fosmc.at, "g = 1, eps = 0.1");
+  EXPECT_EQ(fosmc.verdict, "inconclusive: 2 root(s) on the imaginary axis") << fosmc.detail;
+  ASSERT_EQ(fosmc.range.size(), 8u);
+  EXPECT_EQ(verdict_at(fosmc, "g = 1, eps = 0.5"), "inconclusive: 2 root(s) on the imaginary axis");
+  EXPECT_EQ(verdict_at(fosmc, "g = 9.81, eps = 0.1"), "unstable: 2 root(s) in the right half-plane");
+  EXPECT_EQ(verdict_at(fosmc, "g = 9.81, eps = 1"), "unstable: 2 root(s) in the right half-plane");
+}
+
+TEST(StabilityOverTheRange, DerivedBacksteppingIsUnstableOnTheAircraftEverywhere) {
+  const LawCheck& bs = law_check("pvtol.thesis_bs_derived");
+  for (const auto& p : bs.range) EXPECT_EQ(p.verdict.rfind("unstable", 0), 0u) << p.at << ": " << p.detail;
+  EXPECT_TRUE(law_check("chain6.thesis_bs_derived").holds);
+  EXPECT_TRUE(law_check("chain6.thesis_bs_derived").range.empty());  // the chain has no parameters
+}
+
+TEST(StabilityOverTheRange, FlatBacksteppingIsHurwitzAtEveryPoint) {
+  const LawCheck& flat = law_check("pvtol.flat_bs");
+  ASSERT_EQ(flat.range.size(), 8u);
+  for (const auto& p : flat.range) EXPECT_EQ(p.verdict, "Hurwitz") << p.at << ": " << p.detail;
+}
+
+}  // namespace
+}  // namespace lawgen
