@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev    # tests
   libbenchmark-dev             # benchmarks
   gnuplot-nox                  # plots of the default job
+  clang                        # object-code tests: the generated laws compiled by clang too
 )
 
 missing=()

@@ -42,3 +42,31 @@ endfunction()
 
 lawgen_generated_project_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
 lawgen_generated_project_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
+
+# Branch-free machine code (generator/emit/cxx_printer.hpp): every generated function of a
+# project, compiled by GCC and by clang for float and double at -O0, -O2 and -O3, disassembled;
+# any conditional jump fails the test. A compiler that is not installed is reported, not tested.
+find_program(LAWGEN_GXX NAMES g++)
+find_program(LAWGEN_CLANGXX NAMES clang++ clang++-14)
+find_program(LAWGEN_OBJDUMP NAMES objdump)
+function(lawgen_object_code_tests name folder)
+  foreach(compiler gcc clang)
+    set(cxx ${LAWGEN_GXX})
+    if(compiler STREQUAL "clang")
+      set(cxx ${LAWGEN_CLANGXX})
+    endif()
+    if(NOT cxx OR NOT LAWGEN_OBJDUMP)
+      message(STATUS "object-code tests: no ${compiler} or objdump; ${name} not checked with ${compiler}")
+      continue()
+    endif()
+    foreach(scalar float double)
+      set(test generated_object_code_branch_free_${name}_${compiler}_${scalar})
+      add_test(NAME ${test}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_code/check_branch_free.sh
+                ${cxx} ${folder} ${scalar} ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
+      set_tests_properties(${test} PROPERTIES LABELS "symbolic;quick" SKIP_RETURN_CODE 77 TIMEOUT 300)
+    endforeach()
+  endforeach()
+endfunction()
+lawgen_object_code_tests(pvtol ${LAWGEN_GENERATED_DIR})
+lawgen_object_code_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor)
