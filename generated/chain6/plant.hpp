@@ -5,6 +5,8 @@
 // Plant chain6: 6th-order integrator chain x1' = x2, ..., x6' = u2.
 // Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
 // double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults):
 #pragma once

@@ -5,6 +5,8 @@
 // Plant pvtol: Planar VTOL aircraft, thesis eq. (3.3).
 // Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
 // double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults):
 //   params[0] m = 1.0: mass

@@ -173,13 +173,18 @@ class Printer {
     std::vector<std::string> args;
     for (int a : n.args) args.push_back(print(a).s);
     if (n.function == "sign") {
+      // The comparisons are subtracted as ints and converted once: GCC compiles Scalar(bool) to
+      // a jump at -O0, and at -O2 an FP subtraction of such a value too (under its default
+      // -ftrapping-math it may not speculate the subtraction); setcc, sub, cvtsi2sd it does not.
       ops_ += 3;  // two comparisons and a subtraction
       const std::string& a = args[0];
-      return {"(Scalar(" + a + " > Scalar(0)) - Scalar(" + a + " < Scalar(0)))", kAtom};
+      return {"Scalar((" + a + " > Scalar(0)) - (" + a + " < Scalar(0)))", kAtom};
     }
     if (n.function == "sign_nz") {
-      ops_ += 3;  // a comparison, a product and a subtraction
-      return {"(Scalar(2)*Scalar(" + args[0] + " >= Scalar(0)) - Scalar(1))", kAtom};
+      // A bit operation, no comparison; sign_nz(-0) = -1, still never 0.
+      functions_.insert("copysign");
+      ++ops_;
+      return {"copysign(Scalar(1), " + args[0] + ")", kAtom};
     }
     if (n.function == "sat") {
       functions_.insert("fmin");

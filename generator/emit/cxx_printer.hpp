@@ -3,7 +3,14 @@
 // What the emitted code promises, and how the printer keeps it:
 //   - only <cmath>: elementary functions are called unqualified after `using std::sin;` etc., so a
 //     SIMD or autodiff Scalar can supply its own overloads by argument-dependent lookup;
-//   - no branches: sign(a) is (Scalar(a > 0) - Scalar(a < 0)), sat(a) is fmin(1, fmax(-1, a));
+//   - no branches, in the object code too: sign(a) is Scalar((a > 0) - (a < 0)) (an int
+//     difference of comparisons), sign_nz(a) is copysign(1, a), sat(a) is fmin(1, fmax(-1, a)).
+//     GCC and clang compile these without a conditional jump at -O0 to -O3 (checked by the
+//     object_code tests). Calls into libm (sin, fmin; fmin and copysign for float at -O0) are
+//     allowed: a call is not a branch of the law. The one exception needs a flag: under the
+//     default -fmath-errno both compilers guard an inlined sqrt with a jump to the library call
+//     that sets errno for a negative argument, so branch-free object code needs -fno-math-errno
+//     (implied by -ffast-math; the generated code never reads errno);
 //   - literals are Scalar(...): integers as Scalar(3), dyadic rationals exactly (Scalar(0.25)),
 //     others as a constant quotient Scalar(1.0/3.0) that the compiler folds;
 //   - small integer powers are products (x*x*x); negative powers become divisions.

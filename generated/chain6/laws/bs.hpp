@@ -6,6 +6,8 @@
 // Reads the state of plant chain6; writes its 1 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] c1 = 1.0: backstepping gain of e1 = x1

@@ -6,6 +6,8 @@
 // Reads the state of plant chain6; writes its 1 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] k = 1.0: reaching-law gain, sign and linear term alike (the thesis gives no value)
@@ -57,7 +59,7 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp2 = lambda*lambda*lambda;
   const Scalar _tmp3 = lambda*lambda;
   const Scalar _tmp4 = x1*_tmp0 + Scalar(5)*x2*_tmp1 + Scalar(10)*x3*_tmp2 + Scalar(10)*x4*_tmp3 + Scalar(5)*x5*lambda + x6;
-  input[0] = -k*_tmp4 - k*(Scalar(_tmp4 > Scalar(0)) - Scalar(_tmp4 < Scalar(0))) - x2*_tmp0 - Scalar(5)*x3*_tmp1 - Scalar(10)*x4*_tmp2 - Scalar(10)*x5*_tmp3 - Scalar(5)*x6*lambda;
+  input[0] = -k*_tmp4 - k*Scalar((_tmp4 > Scalar(0)) - (_tmp4 < Scalar(0))) - x2*_tmp0 - Scalar(5)*x3*_tmp1 - Scalar(10)*x4*_tmp2 - Scalar(10)*x5*_tmp3 - Scalar(5)*x6*lambda;
 }
 
 /// Monitors of chain6.thesis_fosmc_derived, monitor[i] in the order of kMonitorNames.

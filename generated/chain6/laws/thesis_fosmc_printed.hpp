@@ -6,6 +6,8 @@
 // Reads the state of plant chain6; writes its 1 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] k = 1.0: reaching-law gain, sign and linear term alike (the thesis gives no value)
@@ -40,7 +42,7 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar x6 = state[5];
   const Scalar k = params[0];
   const Scalar _tmp0 = x1 + Scalar(5)*x2 + Scalar(10)*x3 + Scalar(10)*x4 + Scalar(5)*x5 + x6;
-  input[0] = -k*_tmp0 - k*(Scalar(_tmp0 > Scalar(0)) - Scalar(_tmp0 < Scalar(0))) - x2 - Scalar(5)*x3 - Scalar(10)*x4 - Scalar(10)*x5 - Scalar(5)*x6;
+  input[0] = -k*_tmp0 - k*Scalar((_tmp0 > Scalar(0)) - (_tmp0 < Scalar(0))) - x2 - Scalar(5)*x3 - Scalar(10)*x4 - Scalar(10)*x5 - Scalar(5)*x6;
 }
 
 /// Monitors of chain6.thesis_fosmc_printed, monitor[i] in the order of kMonitorNames.

@@ -6,6 +6,8 @@
 // Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -42,9 +44,10 @@ inline constexpr const char* kMonitorNames[] = { "sx", "sy" };
 ///   step sx (sliding_mode): Surface (lambda + d/dt)^3 on the horizontal chain
 ///   step sy (sliding_mode): Surface (lambda + d/dt)^3 on the vertical chain
 ///
-/// Total ops: 109
+/// Total ops: 107
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) {
+  using std::copysign;
   using std::cos;
   using std::sin;
   const Scalar x = state[0];
@@ -62,20 +65,20 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   const Scalar q = params[6];
   const Scalar delta = params[7];
   const Scalar _tmp0 = omega*omega;
-  const Scalar _tmp1 = Scalar(1)/(ubar + delta*(Scalar(2)*Scalar(ubar >= Scalar(0)) - Scalar(1)));
+  const Scalar _tmp1 = Scalar(1)/(ubar + delta*copysign(Scalar(1), ubar));
   const Scalar _tmp2 = cos(theta);
   const Scalar _tmp3 = lambda*lambda*lambda;
   const Scalar _tmp4 = sin(theta);
   const Scalar _tmp5 = lambda*lambda;
   const Scalar _tmp6 = vx - omega*eps*_tmp2;
   const Scalar _tmp7 = _tmp3*(x - eps*_tmp4) + Scalar(3)*_tmp5*_tmp6 - ubard*_tmp4 - omega*ubar*_tmp2 - Scalar(3)*ubar*lambda*_tmp4;
-  const Scalar _tmp8 = q*_tmp7 + k*(Scalar(_tmp7 > Scalar(0)) - Scalar(_tmp7 < Scalar(0))) + _tmp3*_tmp6 - Scalar(2)*omega*ubard*_tmp2 - Scalar(3)*ubar*_tmp5*_tmp4 + ubar*_tmp0*_tmp4 - Scalar(3)*lambda*(ubard*_tmp4 + omega*ubar*_tmp2);
+  const Scalar _tmp8 = q*_tmp7 + k*Scalar((_tmp7 > Scalar(0)) - (_tmp7 < Scalar(0))) + _tmp3*_tmp6 - Scalar(2)*omega*ubard*_tmp2 - Scalar(3)*ubar*_tmp5*_tmp4 + ubar*_tmp0*_tmp4 - Scalar(3)*lambda*(ubard*_tmp4 + omega*ubar*_tmp2);
   const Scalar _tmp9 = vy - omega*eps*_tmp4;
   const Scalar _tmp10 = ubard*_tmp2;
   const Scalar _tmp11 = -omega*ubar*_tmp4;
   const Scalar _tmp12 = ubar*_tmp2 - g;
   const Scalar _tmp13 = _tmp3*(y + eps*(_tmp2 - Scalar(1))) + Scalar(3)*_tmp5*_tmp9 + _tmp10 + _tmp11 + Scalar(3)*lambda*_tmp12;
-  const Scalar _tmp14 = q*_tmp13 + k*(Scalar(_tmp13 > Scalar(0)) - Scalar(_tmp13 < Scalar(0))) + _tmp3*_tmp9 - Scalar(2)*omega*ubard*_tmp4 - ubar*_tmp0*_tmp2 + Scalar(3)*_tmp5*_tmp12 + Scalar(3)*lambda*(_tmp10 + _tmp11);
+  const Scalar _tmp14 = q*_tmp13 + k*Scalar((_tmp13 > Scalar(0)) - (_tmp13 < Scalar(0))) + _tmp3*_tmp9 - Scalar(2)*omega*ubard*_tmp4 - ubar*_tmp0*_tmp2 + Scalar(3)*_tmp5*_tmp12 + Scalar(3)*lambda*(_tmp10 + _tmp11);
   input[0] = eps*_tmp0 + ubar;
   input[1] = _tmp1*_tmp2*_tmp8 + _tmp1*_tmp4*_tmp14;
   ctrl_dot[0] = ubard;

@@ -6,6 +6,8 @@
 // Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -43,9 +45,10 @@ inline constexpr const char* kMonitorNames[] = { "sx", "sy" };
 ///   step sx (sliding_mode): Surface (lambda + d/dt)^3 on the horizontal chain
 ///   step sy (sliding_mode): Surface (lambda + d/dt)^3 on the vertical chain
 ///
-/// Total ops: 110
+/// Total ops: 108
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) {
+  using std::copysign;
   using std::cos;
   using std::fmax;
   using std::fmin;
@@ -66,7 +69,7 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   const Scalar phi = params[7];
   const Scalar delta = params[8];
   const Scalar _tmp0 = omega*omega;
-  const Scalar _tmp1 = Scalar(1)/(ubar + delta*(Scalar(2)*Scalar(ubar >= Scalar(0)) - Scalar(1)));
+  const Scalar _tmp1 = Scalar(1)/(ubar + delta*copysign(Scalar(1), ubar));
   const Scalar _tmp2 = cos(theta);
   const Scalar _tmp3 = lambda*lambda*lambda;
   const Scalar _tmp4 = sin(theta);

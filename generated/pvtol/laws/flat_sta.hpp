@@ -6,6 +6,8 @@
 // Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -42,9 +44,10 @@ inline constexpr const char* kMonitorNames[] = { "sx", "sy" };
 ///   step sx (sliding_mode): Surface (lambda + d/dt)^3 on the horizontal chain
 ///   step sy (sliding_mode): Surface (lambda + d/dt)^3 on the vertical chain
 ///
-/// Total ops: 117
+/// Total ops: 115
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) {
+  using std::copysign;
   using std::cos;
   using std::fabs;
   using std::sin;
@@ -66,21 +69,21 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   const Scalar k2 = params[6];
   const Scalar delta = params[7];
   const Scalar _tmp0 = omega*omega;
-  const Scalar _tmp1 = Scalar(1)/(ubar + delta*(Scalar(2)*Scalar(ubar >= Scalar(0)) - Scalar(1)));
+  const Scalar _tmp1 = Scalar(1)/(ubar + delta*copysign(Scalar(1), ubar));
   const Scalar _tmp2 = cos(theta);
   const Scalar _tmp3 = lambda*lambda*lambda;
   const Scalar _tmp4 = sin(theta);
   const Scalar _tmp5 = lambda*lambda;
   const Scalar _tmp6 = vx - omega*eps*_tmp2;
   const Scalar _tmp7 = _tmp3*(x - eps*_tmp4) + Scalar(3)*_tmp5*_tmp6 - ubard*_tmp4 - omega*ubar*_tmp2 - Scalar(3)*ubar*lambda*_tmp4;
-  const Scalar _tmp8 = (Scalar(_tmp7 > Scalar(0)) - Scalar(_tmp7 < Scalar(0)));
+  const Scalar _tmp8 = Scalar((_tmp7 > Scalar(0)) - (_tmp7 < Scalar(0)));
   const Scalar _tmp9 = k1*sqrt(fabs(_tmp7))*_tmp8 + _tmp3*_tmp6 - Scalar(2)*omega*ubard*_tmp2 - Scalar(3)*ubar*_tmp5*_tmp4 + ubar*_tmp0*_tmp4 - Scalar(3)*lambda*(ubard*_tmp4 + omega*ubar*_tmp2) - wx;
   const Scalar _tmp10 = vy - omega*eps*_tmp4;
   const Scalar _tmp11 = ubard*_tmp2;
   const Scalar _tmp12 = -omega*ubar*_tmp4;
   const Scalar _tmp13 = ubar*_tmp2 - g;
   const Scalar _tmp14 = _tmp3*(y + eps*(_tmp2 - Scalar(1))) + Scalar(3)*_tmp5*_tmp10 + _tmp11 + _tmp12 + Scalar(3)*lambda*_tmp13;
-  const Scalar _tmp15 = (Scalar(_tmp14 > Scalar(0)) - Scalar(_tmp14 < Scalar(0)));
+  const Scalar _tmp15 = Scalar((_tmp14 > Scalar(0)) - (_tmp14 < Scalar(0)));
   const Scalar _tmp16 = k1*sqrt(fabs(_tmp14))*_tmp15 + _tmp3*_tmp10 - Scalar(2)*omega*ubard*_tmp4 - ubar*_tmp0*_tmp2 + Scalar(3)*_tmp5*_tmp13 + Scalar(3)*lambda*(_tmp11 + _tmp12) - wy;
   input[0] = eps*_tmp0 + ubar;
   input[1] = _tmp1*_tmp2*_tmp9 + _tmp1*_tmp4*_tmp16;

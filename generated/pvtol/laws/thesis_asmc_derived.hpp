@@ -6,6 +6,8 @@
 // Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -80,14 +82,14 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   const Scalar _tmp7 = lambda*lambda;
   const Scalar _tmp8 = theta + v;
   const Scalar _tmp9 = x*_tmp4 + Scalar(5)*vx*_tmp5 + Scalar(10)*y*_tmp6 + Scalar(10)*vy*_tmp7 + Scalar(5)*lambda*_tmp8 + omega + vd;
-  const Scalar _tmp10 = (Scalar(_tmp9 > Scalar(0)) - Scalar(_tmp9 < Scalar(0)));
+  const Scalar _tmp10 = Scalar((_tmp9 > Scalar(0)) - (_tmp9 < Scalar(0)));
   const Scalar _tmp11 = omega + vd;
   const Scalar _tmp12 = v*lambda + vd;
   input[0] = -y*_tmp0 + _tmp1*_tmp2;
   input[1] = _tmp3*(y*_tmp1 + _tmp0*_tmp2);
   ctrl_dot[0] = vd;
   ctrl_dot[1] = -k*_tmp9 - k*_tmp10 - vx*_tmp4 - Scalar(5)*y*_tmp5 - y*_tmp3*_tmp1 - Scalar(10)*vy*_tmp6 - Scalar(10)*_tmp7*_tmp8 - g*_tmp3*_tmp0 - _tmp3*_tmp0*_tmp8 - Scalar(5)*lambda*_tmp11;
-  ctrl_dot[2] = k2*(k*_tmp9 + k*_tmp10 + vx*_tmp4 + Scalar(5)*y*_tmp5 + y*_tmp3*_tmp1 + Scalar(10)*vy*_tmp6 + Scalar(10)*_tmp7*_tmp8 + g*_tmp3*_tmp0 + _tmp3*_tmp0*_tmp8 + Scalar(5)*lambda*_tmp11 - k1*_tmp12 - k1*(Scalar(_tmp12 > Scalar(0)) - Scalar(_tmp12 < Scalar(0))) - vd) - v*lambda - vd;
+  ctrl_dot[2] = k2*(k*_tmp9 + k*_tmp10 + vx*_tmp4 + Scalar(5)*y*_tmp5 + y*_tmp3*_tmp1 + Scalar(10)*vy*_tmp6 + Scalar(10)*_tmp7*_tmp8 + g*_tmp3*_tmp0 + _tmp3*_tmp0*_tmp8 + Scalar(5)*lambda*_tmp11 - k1*_tmp12 - k1*Scalar((_tmp12 > Scalar(0)) - (_tmp12 < Scalar(0))) - vd) - v*lambda - vd;
 }
 
 /// Monitors of pvtol.thesis_asmc_derived, monitor[i] in the order of kMonitorNames.

@@ -6,6 +6,8 @@
 // Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -63,13 +65,13 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   const Scalar _tmp4 = y*_tmp1 + _tmp0*_tmp2;
   const Scalar _tmp5 = _tmp3*_tmp4;
   const Scalar _tmp6 = x*pow(lambda, Scalar(5)) + Scalar(5)*vx*lambda*lambda*lambda*lambda + Scalar(10)*y*lambda*lambda*lambda + Scalar(10)*vy*lambda*lambda + Scalar(5)*lambda*(theta + v) + omega + vd;
-  const Scalar _tmp7 = (Scalar(_tmp6 > Scalar(0)) - Scalar(_tmp6 < Scalar(0)));
+  const Scalar _tmp7 = Scalar((_tmp6 > Scalar(0)) - (_tmp6 < Scalar(0)));
   const Scalar _tmp8 = v*lambda + vd;
   input[0] = -y*_tmp0 + _tmp1*_tmp2;
   input[1] = _tmp5;
   ctrl_dot[0] = vd;
   ctrl_dot[1] = -k*_tmp6 - k*_tmp7 - vx - Scalar(5)*y - _tmp3*_tmp4 - Scalar(10)*vy - Scalar(10)*theta - Scalar(5)*omega - Scalar(10)*v - Scalar(5)*vd;
-  ctrl_dot[2] = k2*(k*_tmp6 + k*_tmp7 + vx + Scalar(5)*y + _tmp5 + Scalar(10)*vy + Scalar(10)*theta + Scalar(5)*omega + Scalar(10)*v - k1*_tmp8 - k1*(Scalar(_tmp8 > Scalar(0)) - Scalar(_tmp8 < Scalar(0))) + Scalar(4)*vd) - v*lambda - vd;
+  ctrl_dot[2] = k2*(k*_tmp6 + k*_tmp7 + vx + Scalar(5)*y + _tmp5 + Scalar(10)*vy + Scalar(10)*theta + Scalar(5)*omega + Scalar(10)*v - k1*_tmp8 - k1*Scalar((_tmp8 > Scalar(0)) - (_tmp8 < Scalar(0))) + Scalar(4)*vd) - v*lambda - vd;
 }
 
 /// Monitors of pvtol.thesis_asmc_printed, monitor[i] in the order of kMonitorNames.

@@ -6,6 +6,8 @@
 // Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -71,7 +73,7 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp8 = vy - omega*eps*_tmp0;
   const Scalar _tmp9 = _tmp3*(x - eps*_tmp0) + Scalar(5)*_tmp4*_tmp5 + Scalar(10)*_tmp6*_tmp2 + Scalar(10)*_tmp7*_tmp8 + Scalar(5)*theta*lambda + omega;
   input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
-  input[1] = -k*_tmp9 - k*(Scalar(_tmp9 > Scalar(0)) - Scalar(_tmp9 < Scalar(0))) - _tmp3*_tmp5 - Scalar(5)*_tmp4*_tmp2 - Scalar(10)*_tmp6*_tmp8 - Scalar(10)*theta*_tmp7 - Scalar(5)*omega*lambda;
+  input[1] = -k*_tmp9 - k*Scalar((_tmp9 > Scalar(0)) - (_tmp9 < Scalar(0))) - _tmp3*_tmp5 - Scalar(5)*_tmp4*_tmp2 - Scalar(10)*_tmp6*_tmp8 - Scalar(10)*theta*_tmp7 - Scalar(5)*omega*lambda;
 }
 
 /// Monitors of pvtol.thesis_fosmc_derived, monitor[i] in the order of kMonitorNames.

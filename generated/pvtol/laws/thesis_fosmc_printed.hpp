@@ -6,6 +6,8 @@
 // Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -51,7 +53,7 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp2 = _tmp1 - g;
   const Scalar _tmp3 = x + Scalar(5)*vx + Scalar(10)*y + Scalar(10)*vy + Scalar(5)*theta - eps*_tmp0 - Scalar(10)*omega*eps*_tmp0 - Scalar(5)*omega*eps*_tmp1 + Scalar(10)*eps*_tmp2 + omega;
   input[0] = -_tmp0*(y + eps*_tmp2) + theta*_tmp1 + _tmp1 + eps*omega*omega;
-  input[1] = -k*_tmp3 - k*(Scalar(_tmp3 > Scalar(0)) - Scalar(_tmp3 < Scalar(0))) - vx - Scalar(5)*y - Scalar(10)*vy - Scalar(10)*theta + Scalar(10)*omega*eps*_tmp0 + omega*eps*_tmp1 - Scalar(5)*eps*_tmp2 - Scalar(5)*omega;
+  input[1] = -k*_tmp3 - k*Scalar((_tmp3 > Scalar(0)) - (_tmp3 < Scalar(0))) - vx - Scalar(5)*y - Scalar(10)*vy - Scalar(10)*theta + Scalar(10)*omega*eps*_tmp0 + omega*eps*_tmp1 - Scalar(5)*eps*_tmp2 - Scalar(5)*omega;
 }
 
 /// Monitors of pvtol.thesis_fosmc_printed, monitor[i] in the order of kMonitorNames.

@@ -6,6 +6,8 @@
 // Reads the state of plant quadrotor; writes its 2 input(s). Self-contained: needs
 // <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
 // with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Branch-free object code (no conditional jump; calls into libm are not branches) needs
+// -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
 // Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
 //   params[0] m = 1.0: mass
@@ -47,9 +49,10 @@ inline constexpr const char* kMonitorNames[] = { "e1", "e2", "e3", "e4", "V", "b
 ///   step bsx (backstepping): Backstepping on the horizontal chain
 ///   step bsy (backstepping): Backstepping on the vertical chain
 ///
-/// Total ops: 118
+/// Total ops: 116
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) {
+  using std::copysign;
   using std::cos;
   using std::sin;
   const Scalar x = state[0];
@@ -74,7 +77,7 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   const Scalar d4 = params[11];
   const Scalar delta = params[12];
   const Scalar _tmp0 = Scalar(1)/l;
-  const Scalar _tmp1 = Scalar(1)/(T + delta*(Scalar(2)*Scalar(T >= Scalar(0)) - Scalar(1)));
+  const Scalar _tmp1 = Scalar(1)/(T + delta*copysign(Scalar(1), T));
   const Scalar _tmp2 = cos(theta);
   const Scalar _tmp3 = c1*c2;
   const Scalar _tmp4 = c3*(_tmp3 + Scalar(1));
