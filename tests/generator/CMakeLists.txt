@@ -70,3 +70,17 @@ function(lawgen_object_code_tests name folder)
 endfunction()
 lawgen_object_code_tests(pvtol ${LAWGEN_GENERATED_DIR})
 lawgen_object_code_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor)
+
+# Floating-point exceptions (test_fp_exceptions.cpp): every generated function of a project on
+# random and singular inputs of its documented domain, FE_INVALID, FE_DIVBYZERO and FE_OVERFLOW
+# trapping.
+function(lawgen_fp_exception_tests name folder spec)
+  add_executable(generated_fp_exceptions_${name} test_fp_exceptions.cpp)
+  target_link_libraries(generated_fp_exceptions_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
+  target_include_directories(generated_fp_exceptions_${name} PRIVATE ${folder})
+  target_compile_definitions(generated_fp_exceptions_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
+  gtest_discover_tests(generated_fp_exceptions_${name} TEST_PREFIX "${name}."
+    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "numeric;quick" TIMEOUT 600)
+endfunction()
+lawgen_fp_exception_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
+lawgen_fp_exception_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)

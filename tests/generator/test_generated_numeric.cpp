@@ -13,26 +13,13 @@
 #include <cmath>
 #include <random>
 
+#include "generated_float.hpp"
 #include "registry.hpp"
 #include "spec/project.hpp"
 #include "symbolic/evaluate.hpp"
 
 namespace lawgen {
 namespace {
-
-struct PlantF32 {
-  void (*rhs)(const float*, const float*, const float*, float*);
-};
-struct LawF32 {
-  void (*eval)(const float*, const float*, const float*, float*, float*);
-  void (*monitors)(const float*, const float*, const float*, float*);
-  void (*ctrl_init)(const float*, float*);
-};
-#define LAWGEN_PLANT_F32(ns) PlantF32{&lawgen_generated::ns::rhs<float>},
-#define LAWGEN_LAW_F32(ns) \
-  LawF32{&lawgen_generated::ns::eval<float>, &lawgen_generated::ns::monitors<float>, &lawgen_generated::ns::ctrl_init<float>},
-const PlantF32 kPlantsF32[] = {LAWGEN_GENERATED_PLANTS(LAWGEN_PLANT_F32)};
-const LawF32 kLawsF32[] = {LAWGEN_GENERATED_LAWS(LAWGEN_LAW_F32)};
 
 constexpr int kPoints = 1000;
 constexpr double kDoubleBound = 1e-13;
