@@ -84,3 +84,18 @@ function(lawgen_fp_exception_tests name folder spec)
 endfunction()
 lawgen_fp_exception_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
 lawgen_fp_exception_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
+
+# Determinism (determinism/check_determinism.sh): the real lawgen under other working directories,
+# locales, MALLOC_PERTURB_, ASLR off, and GiNaC symbol serials shifted by a preloaded library,
+# every output compared with the checked-in folder.
+add_library(lawgen_test_precreate_symbols MODULE determinism/precreate_symbols.cpp)
+target_link_libraries(lawgen_test_precreate_symbols PRIVATE PkgConfig::GINAC lawgen_warnings)
+function(lawgen_determinism_test name spec folder labels)
+  add_test(NAME generated_determinism_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_determinism.sh
+            $<TARGET_FILE:lawgen> ${spec} ${folder} $<TARGET_FILE:lawgen_test_precreate_symbols>)
+  set_tests_properties(generated_determinism_${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+endfunction()
+lawgen_determinism_test(pvtol ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml ${LAWGEN_GENERATED_DIR} "symbolic;slow")
+lawgen_determinism_test(quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml ${LAWGEN_GENERATED_DIR}/quadrotor
+                        "symbolic;quick")
