@@ -5,8 +5,8 @@
 //     SIMD or autodiff Scalar can supply its own overloads by argument-dependent lookup;
 //   - no branches, in the object code too: sign(a) is Scalar((a > 0) - (a < 0)) (an int
 //     difference of comparisons), sign_nz(a) is copysign(1, a), sat(a) is fmin(1, fmax(-1, a)).
-//     GCC and clang compile these without a conditional jump at -O0 to -O3 (checked by the
-//     object_code tests). Calls into libm (sin, fmin; fmin and copysign for float at -O0) are
+//     GCC and clang compile these without a conditional jump at -O0 to -O3 (checked on x86-64
+//     by tests/generator/object_code). Calls into libm (sin, fmin; fmin and copysign for float at -O0) are
 //     allowed: a call is not a branch of the law. The one exception needs a flag: under the
 //     default -fmath-errno both compilers guard an inlined sqrt with a jump to the library call
 //     that sets errno for a negative argument, so branch-free object code needs -fno-math-errno

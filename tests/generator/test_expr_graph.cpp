@@ -54,10 +54,12 @@ TEST(ExprGraph, SharedSubexpressionsAreComputedOnce) {
 
 TEST(ExprGraph, BranchFreeSignAndSaturation) {
   GiNaC::realsymbol s("s"), phi("phi");
-  const std::string b = body_of(-3 * sign(s) - 2 * sat(s / phi), {s, phi});
+  const std::string b = body_of(-3 * sign(s) - 2 * sat(s / phi) + 1 / (s + phi * sign_nz(s)), {s, phi});
   EXPECT_EQ(b.find('?'), std::string::npos) << b;
   EXPECT_EQ(b.find("if"), std::string::npos) << b;
-  EXPECT_NE(b.find("(Scalar(s > Scalar(0)) - Scalar(s < Scalar(0)))"), std::string::npos) << b;
+  // The forms GCC and clang compile without a jump (the object_code tests check the machine code).
+  EXPECT_NE(b.find("Scalar((s > Scalar(0)) - (s < Scalar(0)))"), std::string::npos) << b;
+  EXPECT_NE(b.find("copysign(Scalar(1), s)"), std::string::npos) << b;
   EXPECT_NE(b.find("fmin(Scalar(1), fmax(Scalar(-1), "), std::string::npos) << b;
 }
 
