@@ -42,3 +42,60 @@ endfunction()
 
 lawgen_generated_project_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
 lawgen_generated_project_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
+
+# Branch-free machine code (generator/emit/cxx_printer.hpp): every generated function of a
+# project, compiled by GCC and by clang for float and double at -O0, -O2 and -O3, disassembled;
+# any conditional jump fails the test. A compiler that is not installed is reported, not tested.
+find_program(LAWGEN_GXX NAMES g++)
+find_program(LAWGEN_CLANGXX NAMES clang++ clang++-14)
+find_program(LAWGEN_OBJDUMP NAMES objdump)
+function(lawgen_object_code_tests name folder)
+  foreach(compiler gcc clang)
+    set(cxx ${LAWGEN_GXX})
+    if(compiler STREQUAL "clang")
+      set(cxx ${LAWGEN_CLANGXX})
+    endif()
+    if(NOT cxx OR NOT LAWGEN_OBJDUMP)
+      message(STATUS "object-code tests: no ${compiler} or objdump; ${name} not checked with ${compiler}")
+      continue()
+    endif()
+    foreach(scalar float double)
+      set(test generated_object_code_branch_free_${name}_${compiler}_${scalar})
+      add_test(NAME ${test}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_code/check_branch_free.sh
+                ${cxx} ${folder} ${scalar} ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
+      set_tests_properties(${test} PROPERTIES LABELS "symbolic;quick" SKIP_RETURN_CODE 77 TIMEOUT 300)
+    endforeach()
+  endforeach()
+endfunction()
+lawgen_object_code_tests(pvtol ${LAWGEN_GENERATED_DIR})
+lawgen_object_code_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor)
+
+# Floating-point exceptions (test_fp_exceptions.cpp): every generated function of a project on
+# random and singular inputs of its documented domain, FE_INVALID, FE_DIVBYZERO and FE_OVERFLOW
+# trapping.
+function(lawgen_fp_exception_tests name folder spec)
+  add_executable(generated_fp_exceptions_${name} test_fp_exceptions.cpp)
+  target_link_libraries(generated_fp_exceptions_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
+  target_include_directories(generated_fp_exceptions_${name} PRIVATE ${folder})
+  target_compile_definitions(generated_fp_exceptions_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
+  gtest_discover_tests(generated_fp_exceptions_${name} TEST_PREFIX "${name}."
+    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "numeric;quick" TIMEOUT 600)
+endfunction()
+lawgen_fp_exception_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
+lawgen_fp_exception_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
+
+# Determinism (determinism/check_determinism.sh): the real lawgen under other working directories,
+# locales, MALLOC_PERTURB_, ASLR off, and GiNaC symbol serials shifted by a preloaded library,
+# every output compared with the checked-in folder.
+add_library(lawgen_test_precreate_symbols MODULE determinism/precreate_symbols.cpp)
+target_link_libraries(lawgen_test_precreate_symbols PRIVATE PkgConfig::GINAC lawgen_warnings)
+function(lawgen_determinism_test name spec folder labels)
+  add_test(NAME generated_determinism_${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_determinism.sh
+            $<TARGET_FILE:lawgen> ${spec} ${folder} $<TARGET_FILE:lawgen_test_precreate_symbols>)
+  set_tests_properties(generated_determinism_${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+endfunction()
+lawgen_determinism_test(pvtol ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml ${LAWGEN_GENERATED_DIR} "symbolic;slow")
+lawgen_determinism_test(quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml ${LAWGEN_GENERATED_DIR}/quadrotor
+                        "symbolic;quick")
