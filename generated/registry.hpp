@@ -5,6 +5,8 @@
 // Every plant and law of this generation, described for lawsim and the tests (law_table.hpp).
 #pragma once
 
+#include <array>
+
 #include "law_table.hpp"
 #include "pvtol/plant.hpp"
 #include "chain6/plant.hpp"
@@ -39,21 +41,21 @@ inline constexpr PlantInfo k_pvtol_plant = {
     "pvtol", "Planar VTOL aircraft, thesis eq. (3.3)",
     pvtol::kNumStates, pvtol::kNumInputs, pvtol::kNumParams,
     pvtol::kStateNames, pvtol::kInputNames,
-    pvtol::kParamNames, pvtol::kParamDefaults,
+    pvtol::kParamNames, pvtol::kParamDefaults, pvtol::kParamConstraints,
     &pvtol::rhs<double>};
 
 inline constexpr PlantInfo k_chain6_plant = {
     "chain6", "6th-order integrator chain x1' = x2, ..., x6' = u2",
     chain6::kNumStates, chain6::kNumInputs, chain6::kNumParams,
     chain6::kStateNames, chain6::kInputNames,
-    nullptr, nullptr,
+    nullptr, nullptr, nullptr,
     &chain6::rhs<double>};
 
 inline constexpr LawInfo k_chain6_bs_law = {
     "chain6.bs", "Recursive backstepping, unit gains (design model of thesis section 3.3)", &k_chain6_plant,
     chain6_bs::kNumCtrlStates, chain6_bs::kNumParams, chain6_bs::kNumMonitors,
     nullptr, nullptr,
-    chain6_bs::kParamNames, chain6_bs::kParamDefaults,
+    chain6_bs::kParamNames, chain6_bs::kParamDefaults, chain6_bs::kParamConstraints,
     chain6_bs::kMonitorNames,
     &chain6_bs::eval<double>, &chain6_bs::monitors<double>, &chain6_bs::ctrl_init<double>};
 
@@ -61,7 +63,7 @@ inline constexpr LawInfo k_pvtol_thesis_asmc_derived_law = {
     "pvtol.thesis_asmc_derived", "Adaptive sliding mode, thesis section 3.1 — as derived by lawgen", &k_pvtol_plant,
     pvtol_thesis_asmc_derived::kNumCtrlStates, pvtol_thesis_asmc_derived::kNumParams, pvtol_thesis_asmc_derived::kNumMonitors,
     pvtol_thesis_asmc_derived::kCtrlStateNames, pvtol_thesis_asmc_derived::kCtrlStateInit,
-    pvtol_thesis_asmc_derived::kParamNames, pvtol_thesis_asmc_derived::kParamDefaults,
+    pvtol_thesis_asmc_derived::kParamNames, pvtol_thesis_asmc_derived::kParamDefaults, pvtol_thesis_asmc_derived::kParamConstraints,
     pvtol_thesis_asmc_derived::kMonitorNames,
     &pvtol_thesis_asmc_derived::eval<double>, &pvtol_thesis_asmc_derived::monitors<double>, &pvtol_thesis_asmc_derived::ctrl_init<double>};
 
@@ -69,7 +71,7 @@ inline constexpr LawInfo k_pvtol_thesis_asmc_printed_law = {
     "pvtol.thesis_asmc_printed", "Adaptive sliding mode, thesis section 3.1, as printed", &k_pvtol_plant,
     pvtol_thesis_asmc_printed::kNumCtrlStates, pvtol_thesis_asmc_printed::kNumParams, pvtol_thesis_asmc_printed::kNumMonitors,
     pvtol_thesis_asmc_printed::kCtrlStateNames, pvtol_thesis_asmc_printed::kCtrlStateInit,
-    pvtol_thesis_asmc_printed::kParamNames, pvtol_thesis_asmc_printed::kParamDefaults,
+    pvtol_thesis_asmc_printed::kParamNames, pvtol_thesis_asmc_printed::kParamDefaults, pvtol_thesis_asmc_printed::kParamConstraints,
     nullptr,
     &pvtol_thesis_asmc_printed::eval<double>, &pvtol_thesis_asmc_printed::monitors<double>, &pvtol_thesis_asmc_printed::ctrl_init<double>};
 
@@ -77,7 +79,7 @@ inline constexpr LawInfo k_pvtol_thesis_fosmc_derived_law = {
     "pvtol.thesis_fosmc_derived", "First-order sliding mode, thesis section 3.2 — as derived by lawgen", &k_pvtol_plant,
     pvtol_thesis_fosmc_derived::kNumCtrlStates, pvtol_thesis_fosmc_derived::kNumParams, pvtol_thesis_fosmc_derived::kNumMonitors,
     nullptr, nullptr,
-    pvtol_thesis_fosmc_derived::kParamNames, pvtol_thesis_fosmc_derived::kParamDefaults,
+    pvtol_thesis_fosmc_derived::kParamNames, pvtol_thesis_fosmc_derived::kParamDefaults, pvtol_thesis_fosmc_derived::kParamConstraints,
     pvtol_thesis_fosmc_derived::kMonitorNames,
     &pvtol_thesis_fosmc_derived::eval<double>, &pvtol_thesis_fosmc_derived::monitors<double>, &pvtol_thesis_fosmc_derived::ctrl_init<double>};
 
@@ -85,7 +87,7 @@ inline constexpr LawInfo k_chain6_thesis_fosmc_derived_law = {
     "chain6.thesis_fosmc_derived", "First-order sliding mode, thesis section 3.2 — as derived by lawgen, on the design model", &k_chain6_plant,
     chain6_thesis_fosmc_derived::kNumCtrlStates, chain6_thesis_fosmc_derived::kNumParams, chain6_thesis_fosmc_derived::kNumMonitors,
     nullptr, nullptr,
-    chain6_thesis_fosmc_derived::kParamNames, chain6_thesis_fosmc_derived::kParamDefaults,
+    chain6_thesis_fosmc_derived::kParamNames, chain6_thesis_fosmc_derived::kParamDefaults, chain6_thesis_fosmc_derived::kParamConstraints,
     chain6_thesis_fosmc_derived::kMonitorNames,
     &chain6_thesis_fosmc_derived::eval<double>, &chain6_thesis_fosmc_derived::monitors<double>, &chain6_thesis_fosmc_derived::ctrl_init<double>};
 
@@ -93,7 +95,7 @@ inline constexpr LawInfo k_pvtol_thesis_fosmc_printed_law = {
     "pvtol.thesis_fosmc_printed", "First-order sliding mode, thesis section 3.2, as printed", &k_pvtol_plant,
     pvtol_thesis_fosmc_printed::kNumCtrlStates, pvtol_thesis_fosmc_printed::kNumParams, pvtol_thesis_fosmc_printed::kNumMonitors,
     nullptr, nullptr,
-    pvtol_thesis_fosmc_printed::kParamNames, pvtol_thesis_fosmc_printed::kParamDefaults,
+    pvtol_thesis_fosmc_printed::kParamNames, pvtol_thesis_fosmc_printed::kParamDefaults, pvtol_thesis_fosmc_printed::kParamConstraints,
     nullptr,
     &pvtol_thesis_fosmc_printed::eval<double>, &pvtol_thesis_fosmc_printed::monitors<double>, &pvtol_thesis_fosmc_printed::ctrl_init<double>};
 
@@ -101,7 +103,7 @@ inline constexpr LawInfo k_chain6_thesis_fosmc_printed_law = {
     "chain6.thesis_fosmc_printed", "First-order sliding mode, thesis section 3.2, as printed, on the design model", &k_chain6_plant,
     chain6_thesis_fosmc_printed::kNumCtrlStates, chain6_thesis_fosmc_printed::kNumParams, chain6_thesis_fosmc_printed::kNumMonitors,
     nullptr, nullptr,
-    chain6_thesis_fosmc_printed::kParamNames, chain6_thesis_fosmc_printed::kParamDefaults,
+    chain6_thesis_fosmc_printed::kParamNames, chain6_thesis_fosmc_printed::kParamDefaults, chain6_thesis_fosmc_printed::kParamConstraints,
     chain6_thesis_fosmc_printed::kMonitorNames,
     &chain6_thesis_fosmc_printed::eval<double>, &chain6_thesis_fosmc_printed::monitors<double>, &chain6_thesis_fosmc_printed::ctrl_init<double>};
 
@@ -109,7 +111,7 @@ inline constexpr LawInfo k_pvtol_fosmc_bl_law = {
     "pvtol.fosmc_bl", "First-order sliding mode with a boundary layer (thesis section 3.2 design)", &k_pvtol_plant,
     pvtol_fosmc_bl::kNumCtrlStates, pvtol_fosmc_bl::kNumParams, pvtol_fosmc_bl::kNumMonitors,
     nullptr, nullptr,
-    pvtol_fosmc_bl::kParamNames, pvtol_fosmc_bl::kParamDefaults,
+    pvtol_fosmc_bl::kParamNames, pvtol_fosmc_bl::kParamDefaults, pvtol_fosmc_bl::kParamConstraints,
     pvtol_fosmc_bl::kMonitorNames,
     &pvtol_fosmc_bl::eval<double>, &pvtol_fosmc_bl::monitors<double>, &pvtol_fosmc_bl::ctrl_init<double>};
 
@@ -117,7 +119,7 @@ inline constexpr LawInfo k_chain6_fosmc_bl_law = {
     "chain6.fosmc_bl", "First-order sliding mode with a boundary layer (thesis section 3.2 design), on the design model", &k_chain6_plant,
     chain6_fosmc_bl::kNumCtrlStates, chain6_fosmc_bl::kNumParams, chain6_fosmc_bl::kNumMonitors,
     nullptr, nullptr,
-    chain6_fosmc_bl::kParamNames, chain6_fosmc_bl::kParamDefaults,
+    chain6_fosmc_bl::kParamNames, chain6_fosmc_bl::kParamDefaults, chain6_fosmc_bl::kParamConstraints,
     chain6_fosmc_bl::kMonitorNames,
     &chain6_fosmc_bl::eval<double>, &chain6_fosmc_bl::monitors<double>, &chain6_fosmc_bl::ctrl_init<double>};
 
@@ -125,7 +127,7 @@ inline constexpr LawInfo k_pvtol_thesis_bs_derived_law = {
     "pvtol.thesis_bs_derived", "Backstepping, thesis section 3.3 — as derived by lawgen", &k_pvtol_plant,
     pvtol_thesis_bs_derived::kNumCtrlStates, pvtol_thesis_bs_derived::kNumParams, pvtol_thesis_bs_derived::kNumMonitors,
     nullptr, nullptr,
-    pvtol_thesis_bs_derived::kParamNames, pvtol_thesis_bs_derived::kParamDefaults,
+    pvtol_thesis_bs_derived::kParamNames, pvtol_thesis_bs_derived::kParamDefaults, pvtol_thesis_bs_derived::kParamConstraints,
     pvtol_thesis_bs_derived::kMonitorNames,
     &pvtol_thesis_bs_derived::eval<double>, &pvtol_thesis_bs_derived::monitors<double>, &pvtol_thesis_bs_derived::ctrl_init<double>};
 
@@ -133,7 +135,7 @@ inline constexpr LawInfo k_chain6_thesis_bs_derived_law = {
     "chain6.thesis_bs_derived", "Backstepping, thesis section 3.3 — as derived by lawgen, on the design model", &k_chain6_plant,
     chain6_thesis_bs_derived::kNumCtrlStates, chain6_thesis_bs_derived::kNumParams, chain6_thesis_bs_derived::kNumMonitors,
     nullptr, nullptr,
-    chain6_thesis_bs_derived::kParamNames, chain6_thesis_bs_derived::kParamDefaults,
+    chain6_thesis_bs_derived::kParamNames, chain6_thesis_bs_derived::kParamDefaults, chain6_thesis_bs_derived::kParamConstraints,
     chain6_thesis_bs_derived::kMonitorNames,
     &chain6_thesis_bs_derived::eval<double>, &chain6_thesis_bs_derived::monitors<double>, &chain6_thesis_bs_derived::ctrl_init<double>};
 
@@ -141,7 +143,7 @@ inline constexpr LawInfo k_pvtol_thesis_bs_printed_law = {
     "pvtol.thesis_bs_printed", "Backstepping, thesis section 3.3, as printed", &k_pvtol_plant,
     pvtol_thesis_bs_printed::kNumCtrlStates, pvtol_thesis_bs_printed::kNumParams, pvtol_thesis_bs_printed::kNumMonitors,
     nullptr, nullptr,
-    pvtol_thesis_bs_printed::kParamNames, pvtol_thesis_bs_printed::kParamDefaults,
+    pvtol_thesis_bs_printed::kParamNames, pvtol_thesis_bs_printed::kParamDefaults, pvtol_thesis_bs_printed::kParamConstraints,
     nullptr,
     &pvtol_thesis_bs_printed::eval<double>, &pvtol_thesis_bs_printed::monitors<double>, &pvtol_thesis_bs_printed::ctrl_init<double>};
 
@@ -149,7 +151,7 @@ inline constexpr LawInfo k_chain6_thesis_bs_printed_law = {
     "chain6.thesis_bs_printed", "Backstepping, thesis section 3.3, as printed, on the design model", &k_chain6_plant,
     chain6_thesis_bs_printed::kNumCtrlStates, chain6_thesis_bs_printed::kNumParams, chain6_thesis_bs_printed::kNumMonitors,
     nullptr, nullptr,
-    chain6_thesis_bs_printed::kParamNames, chain6_thesis_bs_printed::kParamDefaults,
+    chain6_thesis_bs_printed::kParamNames, chain6_thesis_bs_printed::kParamDefaults, chain6_thesis_bs_printed::kParamConstraints,
     chain6_thesis_bs_printed::kMonitorNames,
     &chain6_thesis_bs_printed::eval<double>, &chain6_thesis_bs_printed::monitors<double>, &chain6_thesis_bs_printed::ctrl_init<double>};
 
@@ -157,7 +159,7 @@ inline constexpr LawInfo k_pvtol_flat_bs_law = {
     "pvtol.flat_bs", "Backstepping on the flat outputs (dynamic extension of the thrust)", &k_pvtol_plant,
     pvtol_flat_bs::kNumCtrlStates, pvtol_flat_bs::kNumParams, pvtol_flat_bs::kNumMonitors,
     pvtol_flat_bs::kCtrlStateNames, pvtol_flat_bs::kCtrlStateInit,
-    pvtol_flat_bs::kParamNames, pvtol_flat_bs::kParamDefaults,
+    pvtol_flat_bs::kParamNames, pvtol_flat_bs::kParamDefaults, pvtol_flat_bs::kParamConstraints,
     pvtol_flat_bs::kMonitorNames,
     &pvtol_flat_bs::eval<double>, &pvtol_flat_bs::monitors<double>, &pvtol_flat_bs::ctrl_init<double>};
 
@@ -165,7 +167,7 @@ inline constexpr LawInfo k_pvtol_flat_smc_law = {
     "pvtol.flat_smc", "Sliding mode on the flat outputs, sign reaching law", &k_pvtol_plant,
     pvtol_flat_smc::kNumCtrlStates, pvtol_flat_smc::kNumParams, pvtol_flat_smc::kNumMonitors,
     pvtol_flat_smc::kCtrlStateNames, pvtol_flat_smc::kCtrlStateInit,
-    pvtol_flat_smc::kParamNames, pvtol_flat_smc::kParamDefaults,
+    pvtol_flat_smc::kParamNames, pvtol_flat_smc::kParamDefaults, pvtol_flat_smc::kParamConstraints,
     pvtol_flat_smc::kMonitorNames,
     &pvtol_flat_smc::eval<double>, &pvtol_flat_smc::monitors<double>, &pvtol_flat_smc::ctrl_init<double>};
 
@@ -173,7 +175,7 @@ inline constexpr LawInfo k_pvtol_flat_smc_bl_law = {
     "pvtol.flat_smc_bl", "Sliding mode on the flat outputs, boundary-layer reaching law", &k_pvtol_plant,
     pvtol_flat_smc_bl::kNumCtrlStates, pvtol_flat_smc_bl::kNumParams, pvtol_flat_smc_bl::kNumMonitors,
     pvtol_flat_smc_bl::kCtrlStateNames, pvtol_flat_smc_bl::kCtrlStateInit,
-    pvtol_flat_smc_bl::kParamNames, pvtol_flat_smc_bl::kParamDefaults,
+    pvtol_flat_smc_bl::kParamNames, pvtol_flat_smc_bl::kParamDefaults, pvtol_flat_smc_bl::kParamConstraints,
     pvtol_flat_smc_bl::kMonitorNames,
     &pvtol_flat_smc_bl::eval<double>, &pvtol_flat_smc_bl::monitors<double>, &pvtol_flat_smc_bl::ctrl_init<double>};
 
@@ -181,7 +183,7 @@ inline constexpr LawInfo k_pvtol_flat_sta_law = {
     "pvtol.flat_sta", "Super-twisting sliding mode on the flat outputs", &k_pvtol_plant,
     pvtol_flat_sta::kNumCtrlStates, pvtol_flat_sta::kNumParams, pvtol_flat_sta::kNumMonitors,
     pvtol_flat_sta::kCtrlStateNames, pvtol_flat_sta::kCtrlStateInit,
-    pvtol_flat_sta::kParamNames, pvtol_flat_sta::kParamDefaults,
+    pvtol_flat_sta::kParamNames, pvtol_flat_sta::kParamDefaults, pvtol_flat_sta::kParamConstraints,
     pvtol_flat_sta::kMonitorNames,
     &pvtol_flat_sta::eval<double>, &pvtol_flat_sta::monitors<double>, &pvtol_flat_sta::ctrl_init<double>};
 
@@ -189,7 +191,7 @@ inline constexpr LawInfo k_pvtol_flat_asmc_law = {
     "pvtol.flat_asmc", "Adaptive sliding mode on the flat outputs, unknown rolling-moment offset", &k_pvtol_plant,
     pvtol_flat_asmc::kNumCtrlStates, pvtol_flat_asmc::kNumParams, pvtol_flat_asmc::kNumMonitors,
     pvtol_flat_asmc::kCtrlStateNames, pvtol_flat_asmc::kCtrlStateInit,
-    pvtol_flat_asmc::kParamNames, pvtol_flat_asmc::kParamDefaults,
+    pvtol_flat_asmc::kParamNames, pvtol_flat_asmc::kParamDefaults, pvtol_flat_asmc::kParamConstraints,
     pvtol_flat_asmc::kMonitorNames,
     &pvtol_flat_asmc::eval<double>, &pvtol_flat_asmc::monitors<double>, &pvtol_flat_asmc::ctrl_init<double>};
 
@@ -213,14 +215,14 @@ inline constexpr DesignMapInfo k_chain6_thesis_bs_printed_map = {&k_chain6_thesi
                                                &chain6_thesis_bs_printed::design_state_from_plant<double>,
                                                &chain6_thesis_bs_printed::plant_state_from_design<double>};
 
-// Each list ends with a nullptr, so that none is ever empty; the counts exclude it.
-inline constexpr const PlantInfo* kPlants[] = {
+// The lists: std::arrays, so that an empty one is valid C++ and every consumer iterates over
+// exactly the entries (kLaws.size(), range-for); there is no sentinel.
+inline constexpr std::array<const PlantInfo*, 2> kPlants = {
     &k_pvtol_plant,
     &k_chain6_plant,
-    nullptr};
-inline constexpr int kNumPlants = 2;
+};
 
-inline constexpr const LawInfo* kLaws[] = {
+inline constexpr std::array<const LawInfo*, 18> kLaws = {
     &k_chain6_bs_law,
     &k_pvtol_thesis_asmc_derived_law,
     &k_pvtol_thesis_asmc_printed_law,
@@ -239,16 +241,14 @@ inline constexpr const LawInfo* kLaws[] = {
     &k_pvtol_flat_smc_bl_law,
     &k_pvtol_flat_sta_law,
     &k_pvtol_flat_asmc_law,
-    nullptr};
-inline constexpr int kNumLaws = 18;
+};
 
-inline constexpr const DesignMapInfo* kDesignMaps[] = {
+inline constexpr std::array<const DesignMapInfo*, 5> kDesignMaps = {
     &k_chain6_thesis_fosmc_derived_map,
     &k_chain6_thesis_fosmc_printed_map,
     &k_chain6_fosmc_bl_map,
     &k_chain6_thesis_bs_derived_map,
     &k_chain6_thesis_bs_printed_map,
-    nullptr};
-inline constexpr int kNumDesignMaps = 5;
+};
 
 }  // namespace lawgen_generated

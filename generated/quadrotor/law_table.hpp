@@ -17,6 +17,18 @@
 
 namespace lawgen_generated {
 
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 using PlantRhsFn = void (*)(const double* state, const double* input, const double* params, double* state_dot);
 using LawEvalFn = void (*)(const double* state, const double* ctrl, const double* params, double* input,
                            double* ctrl_dot);
@@ -35,6 +47,7 @@ struct PlantInfo {
   const char* const* input_names;
   const char* const* param_names;
   const double* param_defaults;
+  const ParamConstraint* param_constraints;  // one per param
   PlantRhsFn rhs;
 };
 
@@ -49,6 +62,7 @@ struct LawInfo {
   const double* ctrl_state_init;        // nullptr when num_ctrl_states == 0
   const char* const* param_names;       // nullptr when num_params == 0
   const double* param_defaults;         // nullptr when num_params == 0
+  const ParamConstraint* param_constraints;  // nullptr when num_params == 0
   const char* const* monitor_names;     // nullptr when num_monitors == 0
   LawEvalFn eval;
   MonitorFn monitors;

@@ -5,6 +5,8 @@
 // Every plant and law of this generation, described for lawsim and the tests (law_table.hpp).
 #pragma once
 
+#include <array>
+
 #include "law_table.hpp"
 #include "quadrotor/plant.hpp"
 #include "quadrotor/laws/flat_bs.hpp"
@@ -21,30 +23,28 @@ inline constexpr PlantInfo k_quadrotor_plant = {
     "quadrotor", "Planar quadrotor with two rotor thrusts",
     quadrotor::kNumStates, quadrotor::kNumInputs, quadrotor::kNumParams,
     quadrotor::kStateNames, quadrotor::kInputNames,
-    quadrotor::kParamNames, quadrotor::kParamDefaults,
+    quadrotor::kParamNames, quadrotor::kParamDefaults, quadrotor::kParamConstraints,
     &quadrotor::rhs<double>};
 
 inline constexpr LawInfo k_quadrotor_flat_bs_law = {
     "quadrotor.flat_bs", "Backstepping on the flat outputs (x, y), thrust extended twice", &k_quadrotor_plant,
     quadrotor_flat_bs::kNumCtrlStates, quadrotor_flat_bs::kNumParams, quadrotor_flat_bs::kNumMonitors,
     quadrotor_flat_bs::kCtrlStateNames, quadrotor_flat_bs::kCtrlStateInit,
-    quadrotor_flat_bs::kParamNames, quadrotor_flat_bs::kParamDefaults,
+    quadrotor_flat_bs::kParamNames, quadrotor_flat_bs::kParamDefaults, quadrotor_flat_bs::kParamConstraints,
     quadrotor_flat_bs::kMonitorNames,
     &quadrotor_flat_bs::eval<double>, &quadrotor_flat_bs::monitors<double>, &quadrotor_flat_bs::ctrl_init<double>};
 
-// Each list ends with a nullptr, so that none is ever empty; the counts exclude it.
-inline constexpr const PlantInfo* kPlants[] = {
+// The lists: std::arrays, so that an empty one is valid C++ and every consumer iterates over
+// exactly the entries (kLaws.size(), range-for); there is no sentinel.
+inline constexpr std::array<const PlantInfo*, 1> kPlants = {
     &k_quadrotor_plant,
-    nullptr};
-inline constexpr int kNumPlants = 1;
+};
 
-inline constexpr const LawInfo* kLaws[] = {
+inline constexpr std::array<const LawInfo*, 1> kLaws = {
     &k_quadrotor_flat_bs_law,
-    nullptr};
-inline constexpr int kNumLaws = 1;
+};
 
-inline constexpr const DesignMapInfo* kDesignMaps[] = {
-    nullptr};
-inline constexpr int kNumDesignMaps = 0;
+inline constexpr std::array<const DesignMapInfo*, 0> kDesignMaps = {
+};
 
 }  // namespace lawgen_generated

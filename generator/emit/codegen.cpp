@@ -75,6 +75,18 @@ std::vector<std::string> param_doc(const std::vector<const Parameter*>& params) 
   return out;
 }
 
+// The ParamConstraint of each parameter, for kParamConstraints (positive implies nonzero).
+std::string constraint_list(const std::vector<const Parameter*>& params) {
+  std::string s;
+  for (size_t i = 0; i < params.size(); ++i) {
+    const char* constraint = params[i]->positive  ? "ParamConstraint::kPositive"
+                             : params[i]->nonzero ? "ParamConstraint::kNonzero"
+                                                  : "ParamConstraint::kNone";
+    s += (i ? ", " : "") + std::string(constraint);
+  }
+  return s;
+}
+
 std::string fingerprint(const std::vector<const SourceFile*>& sources) {
   Fnv1a h;
   for (const auto* s : sources) {
@@ -135,6 +147,7 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
                  {"input_names", name_list(names_of(p.input))},
                  {"param_names", name_list(pnames)},
                  {"param_defaults", def_list},
+                 {"param_constraints", constraint_list(params)},
                  {"param_doc", lines(param_doc(params))},
                  {"function", function_context(f, doc)}};
   merge(ctx, banner(o, src ? src->label : p.source, src ? src->fingerprint : project.fingerprint));
@@ -218,6 +231,7 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
                  {"ctrl_init", init_list},
                  {"param_names", name_list(pnames)},
                  {"param_defaults", def_list},
+                 {"param_constraints", constraint_list(params)},
                  {"param_doc", lines(param_doc(params))},
                  {"monitor_names", name_list(mon_names)},
                  {"eval", function_context(eval, eval_doc)},

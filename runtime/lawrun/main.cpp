@@ -45,8 +45,9 @@ constexpr const char* kTemplate = "figures.gp.mustache";
 constexpr const char* kRegionTemplate = "region.gp.mustache";
 
 int run(const Options& opt) {
-  const lawrun::Registry registry{lawrun::until_null(gen::kPlants), lawrun::until_null(gen::kLaws),
-                                  lawrun::until_null(gen::kDesignMaps)};
+  const lawrun::Registry registry{{gen::kPlants.begin(), gen::kPlants.end()},
+                                  {gen::kLaws.begin(), gen::kLaws.end()},
+                                  {gen::kDesignMaps.begin(), gen::kDesignMaps.end()}};
   const lawrun::ScenarioFile file = lawrun::parse_scenario_file(opt.scenarios, registry);
   const auto derivation = lawrun::DerivationSummary::read(opt.derivation);
   for (const auto& scenario : file.scenarios) {
@@ -136,6 +137,7 @@ int main(int argc, char** argv) {
   CLI::App app("Runs the scenarios of a scenario file on the generated laws and writes trajectories, summaries, "
                "plots and a report.",
                "lawrun");
+  app.set_version_flag("--version", LAWGEN_VERSION);
   app.add_option("scenarios", opt.scenarios, "The scenario file (TOML)")->required()->type_name("FILE");
   app.add_option("--out", opt.out, "Output folder (created)")->required()->type_name("DIR");
   app.add_option("--derivation", opt.derivation, "lawgen's derivation report, quoted per design")

@@ -47,14 +47,6 @@ struct Registry {
   bool is_design_model(const gen::PlantInfo& plant) const;
 };
 
-// The entries of a generated, nullptr-terminated list.
-template <class T>
-std::vector<const T*> until_null(const T* const* list) {
-  std::vector<const T*> items;
-  for (; *list != nullptr; ++list) items.push_back(*list);
-  return items;
-}
-
 // A generated list of names as strings (none when count is 0, where the list may be nullptr).
 std::vector<std::string> names_of(const char* const* names, int count);
 // "a, b, c", or the items with another separator.

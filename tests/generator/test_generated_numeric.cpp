@@ -80,14 +80,14 @@ std::unique_ptr<Project> project() { return load_project(LAWGEN_NUMERIC_SPEC, Ov
 
 TEST(GeneratedNumeric, RegistryMatchesProject) {
   auto p = project();
-  ASSERT_EQ(static_cast<size_t>(lawgen_generated::kNumPlants), p->plants.size());
-  ASSERT_EQ(static_cast<size_t>(lawgen_generated::kNumLaws), p->laws.size());
+  ASSERT_EQ(lawgen_generated::kPlants.size(), p->plants.size());
+  ASSERT_EQ(lawgen_generated::kLaws.size(), p->laws.size());
 }
 
 TEST(GeneratedNumeric, PlantsMatchGinac) {
   auto proj = project();
   Sampler s(1);
-  for (int k = 0; k < lawgen_generated::kNumPlants; ++k) {
+  for (size_t k = 0; k < lawgen_generated::kPlants.size(); ++k) {
     const auto& info = *lawgen_generated::kPlants[k];
     const Plant* plant = proj->find_plant(info.name);
     ASSERT_NE(plant, nullptr) << info.name;
@@ -114,7 +114,7 @@ TEST(GeneratedNumeric, PlantsMatchGinac) {
 TEST(GeneratedNumeric, LawsMatchGinac) {
   auto proj = project();
   Sampler s(2);
-  for (int k = 0; k < lawgen_generated::kNumLaws; ++k) {
+  for (size_t k = 0; k < lawgen_generated::kLaws.size(); ++k) {
     const auto& info = *lawgen_generated::kLaws[k];
     const Law* law = nullptr;
     for (const auto& l : proj->laws)
@@ -157,7 +157,7 @@ TEST(GeneratedNumeric, LawsMatchGinac) {
 TEST(GeneratedNumeric, DesignMapsMatchGinacAndInvertEachOther) {
   auto proj = project();
   Sampler s(3);
-  for (int k = 0; k < lawgen_generated::kNumDesignMaps; ++k) {
+  for (size_t k = 0; k < lawgen_generated::kDesignMaps.size(); ++k) {
     const auto& info = *lawgen_generated::kDesignMaps[k];
     const Law* law = nullptr;
     for (const auto& l : proj->laws)

@@ -14,8 +14,8 @@ namespace pvtol_cases {
 using lawgen_generated::LawInfo;
 
 inline const LawInfo& law_named(const std::string& name) {
-  for (int i = 0; i < lawgen_generated::kNumLaws; ++i)
-    if (name == lawgen_generated::kLaws[i]->name) return *lawgen_generated::kLaws[i];
+  for (const LawInfo* law : lawgen_generated::kLaws)
+    if (name == law->name) return *law;
   throw std::invalid_argument("no law " + name);
 }
 
@@ -36,9 +36,8 @@ const std::vector<Ic> kThesisIcs{{"4.1", {0.5, 0, 0.3, 0.1, 0, 0}, false},
 inline std::vector<double> aircraft_state(const Ic& ic, double eps) {
   if (!ic.chain) return ic.x;
   const lawgen_generated::DesignMapInfo* map = nullptr;
-  for (int i = 0; i < lawgen_generated::kNumDesignMaps; ++i)
-    if (std::string(lawgen_generated::kDesignMaps[i]->law->name) == "chain6.thesis_bs_derived")
-      map = lawgen_generated::kDesignMaps[i];
+  for (const lawgen_generated::DesignMapInfo* candidate : lawgen_generated::kDesignMaps)
+    if (std::string(candidate->law->name) == "chain6.thesis_bs_derived") map = candidate;
   if (!map) throw std::logic_error("no design map of the backstepping design");
   std::vector<double> p(map->true_plant->param_defaults, map->true_plant->param_defaults + map->true_plant->num_params);
   for (int i = 0; i < map->true_plant->num_params; ++i)

@@ -9,7 +9,7 @@ namespace {
 using lawgen_generated::LawInfo;
 
 TEST(QuadrotorFlat, SettlesFromOffsetsInPositionVelocityAndAttitude) {
-  ASSERT_EQ(lawgen_generated::kNumLaws, 1);
+  ASSERT_EQ(lawgen_generated::kLaws.size(), 1u);
   const LawInfo& law = *lawgen_generated::kLaws[0];
   ASSERT_STREQ(law.name, "quadrotor.flat_bs");
   const std::vector<std::vector<double>> ics{{1, 0, 0.5, 0, 0.2, 0}, {-2, 0.5, 1, -0.5, 0, 0.3}, {0.5, -1, -1, 1, -0.4, 0.5}};

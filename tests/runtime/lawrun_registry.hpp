@@ -8,7 +8,9 @@ namespace lawrun_test {
 
 inline lawrun::Registry generated_registry() {
   namespace gen = lawgen_generated;
-  return {lawrun::until_null(gen::kPlants), lawrun::until_null(gen::kLaws), lawrun::until_null(gen::kDesignMaps)};
+  return {{gen::kPlants.begin(), gen::kPlants.end()},
+          {gen::kLaws.begin(), gen::kLaws.end()},
+          {gen::kDesignMaps.begin(), gen::kDesignMaps.end()}};
 }
 
 // The [plants] tables every test file needs: which states are displacement, velocity and roll.

@@ -16,6 +16,19 @@
 #include <cmath>
 
 namespace lawgen_generated {
+
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 namespace chain6_fosmc_bl {
 
 inline constexpr int kNumStates = 6;
@@ -25,6 +38,7 @@ inline constexpr int kNumParams = 3;
 inline constexpr int kNumMonitors = 1;
 inline constexpr const char* kParamNames[] = { "k", "lambda", "phi" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0, 0.05 };
+inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "smc" };
 
 /// The law chain6.fosmc_bl: First-order sliding mode with a boundary layer (thesis section 3.2 design), on the design model.

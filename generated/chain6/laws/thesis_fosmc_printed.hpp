@@ -15,6 +15,19 @@
 #include <cmath>
 
 namespace lawgen_generated {
+
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 namespace chain6_thesis_fosmc_printed {
 
 inline constexpr int kNumStates = 6;
@@ -24,6 +37,7 @@ inline constexpr int kNumParams = 2;
 inline constexpr int kNumMonitors = 1;
 inline constexpr const char* kParamNames[] = { "k", "lambda" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0 };
+inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "smc" };
 
 /// The law chain6.thesis_fosmc_printed: First-order sliding mode, thesis section 3.2, as printed, on the design model.

@@ -21,6 +21,19 @@
 #include <cmath>
 
 namespace lawgen_generated {
+
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 namespace pvtol_flat_sta {
 
 inline constexpr int kNumStates = 6;
@@ -32,6 +45,7 @@ inline constexpr const char* kCtrlStateNames[] = { "ubar", "ubard", "wx", "wy" }
 inline constexpr double kCtrlStateInit[] = { 1.0, 0.0, 0.0, 0.0 };
 inline constexpr const char* kParamNames[] = { "m", "J", "g", "eps", "lambda", "k1", "k2", "delta" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0, 1.0, 0.1, 0.7, 2.0, 0.5, 0.001 };
+inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kNone, ParamConstraint::kNonzero, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "sx", "sy" };
 
 /// The law pvtol.flat_sta: Super-twisting sliding mode on the flat outputs.

@@ -23,6 +23,19 @@
 #include <cmath>
 
 namespace lawgen_generated {
+
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 namespace pvtol_thesis_bs_derived {
 
 inline constexpr int kNumStates = 6;
@@ -32,6 +45,7 @@ inline constexpr int kNumParams = 10;
 inline constexpr int kNumMonitors = 7;
 inline constexpr const char* kParamNames[] = { "m", "J", "g", "eps", "c1", "c2", "c3", "c4", "c5", "c6" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0, 1.0, 0.1, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0 };
+inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kNone, ParamConstraint::kNonzero, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "e1", "e2", "e3", "e4", "e5", "e6", "V" };
 
 /// The law pvtol.thesis_bs_derived: Backstepping, thesis section 3.3 — as derived by lawgen.

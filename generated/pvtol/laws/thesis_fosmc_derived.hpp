@@ -19,6 +19,19 @@
 #include <cmath>
 
 namespace lawgen_generated {
+
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 namespace pvtol_thesis_fosmc_derived {
 
 inline constexpr int kNumStates = 6;
@@ -28,6 +41,7 @@ inline constexpr int kNumParams = 6;
 inline constexpr int kNumMonitors = 1;
 inline constexpr const char* kParamNames[] = { "m", "J", "g", "eps", "k", "lambda" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0, 1.0, 0.1, 1.0, 1.0 };
+inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kNone, ParamConstraint::kNonzero, ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "smc" };
 
 /// The law pvtol.thesis_fosmc_derived: First-order sliding mode, thesis section 3.2 — as derived by lawgen.

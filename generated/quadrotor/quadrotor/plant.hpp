@@ -16,6 +16,19 @@
 #include <cmath>
 
 namespace lawgen_generated {
+
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 namespace quadrotor {
 
 inline constexpr int kNumStates = 6;
@@ -25,6 +38,7 @@ inline constexpr const char* kStateNames[] = { "x", "vx", "y", "vy", "theta", "o
 inline constexpr const char* kInputNames[] = { "F1", "F2" };
 inline constexpr const char* kParamNames[] = { "m", "J", "l", "g" };
 inline constexpr double kParamDefaults[] = { 1.0, 0.02, 0.2, 9.81 };
+inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kNone };
 
 /// State equations of quadrotor, state_dot = f(state, input; params).
 ///   x' = vx

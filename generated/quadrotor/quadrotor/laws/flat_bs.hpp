@@ -26,6 +26,19 @@
 #include <cmath>
 
 namespace lawgen_generated {
+
+#ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
+#define LAWGEN_GENERATED_PARAM_CONSTRAINT
+// What a parameter's value must be, as its spec or recipe declares it (positive = true,
+// nonzero = true); a simulator refuses other values. Every generated header that needs the type
+// defines it, once per translation unit, so that each stays self-contained.
+enum class ParamConstraint : unsigned char {
+  kNone,      // any finite value
+  kPositive,  // > 0 (masses, gains)
+  kNonzero,   // != 0 (a divisor)
+};
+#endif
+
 namespace quadrotor_flat_bs {
 
 inline constexpr int kNumStates = 6;
@@ -37,6 +50,7 @@ inline constexpr const char* kCtrlStateNames[] = { "T", "Td" };
 inline constexpr double kCtrlStateInit[] = { 9.81, 0.0 };
 inline constexpr const char* kParamNames[] = { "m", "J", "l", "g", "c1", "c2", "c3", "c4", "d1", "d2", "d3", "d4", "delta" };
 inline constexpr double kParamDefaults[] = { 1.0, 0.02, 0.2, 9.81, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.001 };
+inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kNone, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "e1", "e2", "e3", "e4", "V", "bsy_e1", "bsy_e2", "bsy_e3", "bsy_e4", "bsy_V" };
 
 /// The law quadrotor.flat_bs: Backstepping on the flat outputs (x, y), thrust extended twice.
