@@ -61,26 +61,29 @@ class Dopri5 {
     f(t0, y_, k7_);  // k7_ always holds f(t(), y()) between steps
     ++stats_.rhs_evals;
     h_ = h0 > 0.0 ? h0 : initial_step(f);
+    h_start_ = h_;
   }
 
   // Takes one accepted step towards t_stop > t(), retrying with smaller steps as the error control
-  // demands. Returns kStepSizeTooSmall, leaving t() and y() unchanged, if the step size falls
-  // below 16 machine epsilons of max(|t()|, |t_stop|), where it can no longer change t (the
-  // solution is not smooth there, or not finite: a non-finite error estimate counts as a
-  // rejection).
+  // demands. Returns kStepSizeTooSmall, leaving t() and y() unchanged, if the step size is 0 or
+  // falls below 16 machine epsilons of max(|t()|, h_start), h_start being the step the last
+  // start() began with (the solution is not smooth there, or not finite: a non-finite error
+  // estimate counts as a rejection). 16 eps |t()| is where a step can no longer change t; the
+  // step scale keeps the floor from vanishing near t = 0. Neither depends on t_stop: a far end
+  // time (t_stop = 1e9) must not forbid the small steps the solution needs near its start.
   template <class Rhs>
   StepStatus step(Rhs&& f, double t_stop) {
     assert(t_stop > t_);
     std::swap(k1_, k7_);  // this step's first stage is the derivative kept at its start
-    const double h_min =
-        16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_), std::abs(t_stop));
+    const double h_min = 16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_), h_start_);
     bool after_rejection = false;
     double h = h_;
     for (;;) {
       const double h_unclipped = h;
       const bool lands = t_ + 1.01 * h >= t_stop;
       if (lands) h = t_stop - t_;
-      if (!(h >= h_min)) {  // also catches a NaN step size from a non-finite f
+      // Also catches a NaN step size from a non-finite f, and a zero one from an overflowing f.
+      if (!(h >= h_min && h > 0.0)) {
         std::swap(k1_, k7_);  // keep f(t(), y()) where the next start of a step expects it
         return StepStatus::kStepSizeTooSmall;
       }
@@ -199,6 +202,7 @@ class Dopri5 {
   double t_ = 0.0;
   double t_prev_ = 0.0;
   double h_ = 0.0;
+  double h_start_ = 0.0;  // the first step size of the last start(), the scale of the step floor
   Vec y_, y_prev_, y_new_, stage_;
   Vec k1_, k2_, k3_, k4_, k5_, k6_, k7_;
   StepperStats stats_;

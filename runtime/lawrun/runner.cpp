@@ -13,6 +13,7 @@
 #include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/input_bias.hpp"
+#include "simulation/parameters.hpp"
 
 namespace lawrun {
 
@@ -196,6 +197,9 @@ RunRequest make_base_request(const ScenarioFile& file, const RunStart& start, co
     const std::string& name = law_model->parameter;
     r.law_params[index_of(law.param_names, law.num_params, name)] =
         law_model->factor * r.plant_params[index_of(plant.param_names, plant.num_params, name)];
+  }
+  if (auto violation = lawsim::check_constraints(law, r.plant_params, r.law_params)) {
+    throw InputError(fmt::format("{}: {}, {}: {}", file.path, start.owner, point.text(), *violation));
   }
   r.x0 = carry_over(start, plant, point, registry);
   // The law's own initial state for its parameters (a thrust starts at the law's g).

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "lawrun/scenario_parse.hpp"
+#include "output/csv.hpp"
 
 namespace lawrun {
 
@@ -350,11 +351,10 @@ class Parser {
     }
 
     s.duration = parse_duration(t, file_.run);
-    // Output rows are spaced output_dt apart; this bounds each CSV file at about 100 000 rows.
-    if (s.duration / file_.run.output_dt > 1e5) {
+    if (lawsim::exceeds_row_cap(s.duration, file_.run.output_dt)) {
       t.fail(t.has("duration") ? "duration" : "name",
-             fmt::format("duration {} / output_dt {} gives more than 100000 rows per run", s.duration,
-                         file_.run.output_dt));
+             fmt::format("duration {} / output_dt {} gives more than {} rows per run", s.duration,
+                         file_.run.output_dt, lawsim::kMaxTrajectoryRows));
     }
     if (auto d = t.optional_table("disturbance")) s.disturbance = parse_disturbance(*d, s);
     if (auto b = t.optional_table("input_bias")) s.input_bias = parse_input_bias(*b, s);

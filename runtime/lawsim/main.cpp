@@ -2,7 +2,8 @@
 // run went (a CSV trajectory, a JSON or text summary, wall time per run).
 //
 // The laws come from the `registry.hpp` that lawgen generates, found on the include path, so the
-// same source builds against any registry; the tests build it against a hand-written fixture.
+// same source builds against any registry; the tests build it against a fixture project that the
+// build generates with lawgen.
 // Every input is checked before anything runs or any file is touched: bad input is one line on
 // stderr and exit status 2.
 
@@ -30,6 +31,7 @@
 #include "registry.hpp"
 #include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
+#include "simulation/parameters.hpp"
 #include "simulation/simulate.hpp"
 #include "simulation/summary.hpp"
 
@@ -42,7 +44,8 @@ constexpr const char* kFooter = R"(Parameters:
   (gains). The plant is simulated with the plant's vector and the law evaluated with its own; both
   start from the generated defaults. --set NAME=VALUE sets NAME in both vectors (it must exist in
   at least one); --set plant.NAME=VALUE and --set law.NAME=VALUE set it in one only, e.g. to
-  simulate a law whose model of the plant is wrong.
+  simulate a law whose model of the plant is wrong. A parameter the spec or recipe declares
+  positive (or nonzero) must stay so in both vectors: --set eps=0 for a nonzero eps is bad input.
 
 Methods:
   rk4         classic Runge-Kutta with the fixed step --h
@@ -53,13 +56,24 @@ Methods:
 
 Summary:
   |x| is the Euclidean norm of the plant state. settled: |x| < 1e-3 at the end; settling_time: the
-  earliest time after which |x| stays below 1e-3. diverged: a state or input became non-finite
-  or |x| exceeded 1e6; the run stops there. Counts: accepted steps, plant right-hand-side and law
-  evaluations. Extremes are taken over the integrator's step points.
+  earliest time after which |x| stays below 1e-3. Counts: accepted steps, plant right-hand-side
+  and law evaluations. Extremes are taken over the integrator's step points. termination says how
+  the run ended:
+    completed            it reached --t-end
+    diverged             a state or input became non-finite (NaN, inf) or |x| exceeded 1e6
+    step_size_too_small  dopri5's step collapsed (the loop is not smooth or not finite there)
+    step_limit           --max-steps accepted steps were used up
+  A run that ends early stops where it ended: the summary and the CSV (every row up to that
+  time, and a last row there) are written in full. The CSV may have at most {max_rows} rows
+  (--t-end / --output-dt).
 
 Exit status:
-  0 the simulation ran (also if it diverged: see the summary), 1 the output could not be
-  written, 2 bad input (nothing is run and no file is created or changed).)";
+  0 the run completed, 3 it ended early (diverged, step_size_too_small or step_limit; the output
+  is written), 1 the output could not be written, 2 bad input (nothing is run and no file is
+  created or changed).)";
+
+// A run that ended before --t-end (see kFooter).
+constexpr int kExitEndedEarly = 3;
 
 // Bad input: one line on stderr and exit status 2. Any other exception (a failed write) is
 // reported the same way with exit status 1.
@@ -252,6 +266,7 @@ Request check(const CommandLine& cl) {
   r.plant_params = defaults(plant.param_defaults, plant.num_params);
   r.law_params = defaults(law.param_defaults, law.num_params);
   for (const auto& assignment : cl.sets) apply_set(assignment, law, r.plant_params, r.law_params);
+  if (auto violation = lawsim::check_constraints(law, r.plant_params, r.law_params)) usage_error("--set: {}", *violation);
 
   const auto state_names = names_of(plant.state_names, plant.num_states);
   const auto ctrl_names = names_of(law.ctrl_state_names, law.num_ctrl_states);
@@ -273,7 +288,13 @@ Request check(const CommandLine& cl) {
     if (repeat > 1'000'000) usage_error("--repeat: at most 1000000 runs, got '{}'", cl.repeat);
     r.repeat = static_cast<int>(repeat);
   }
-  if (cl.csv_given) r.csv = cl.csv;
+  if (cl.csv_given) {
+    if (lawsim::exceeds_row_cap(r.sim.t_end - r.sim.t0, r.sim.output_dt)) {
+      usage_error("--output-dt: --t-end {} / --output-dt {} gives more than {} CSV rows", r.sim.t_end,
+                  r.sim.output_dt, lawsim::kMaxTrajectoryRows);
+    }
+    r.csv = cl.csv;
+  }
   r.json = cl.json;
   return r;
 }
@@ -414,7 +435,8 @@ void list_laws() {
 int run(int argc, char** argv) {
   CommandLine cl;
   CLI::App app("Simulates a generated control law in closed loop with its plant.", "lawsim");
-  app.footer(kFooter);
+  app.footer(fmt::format(kFooter, fmt::arg("max_rows", lawsim::kMaxTrajectoryRows)));
+  app.set_version_flag("--version", LAWGEN_VERSION);
   app.add_flag("--list-laws", cl.list_laws, "List the laws: name, plant, dimensions, title");
   app.add_option("--law", cl.law, "The law to simulate, as <plant>.<law>")->type_name("NAME");
   auto* ic = app.add_option("--ic", cl.ic, "Initial plant state, one value per state (default all 0)")
@@ -446,7 +468,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
-    return app.exit(e);  // --help
+    return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
     throw UsageError(e.what());
   }
@@ -474,7 +496,7 @@ int run(int argc, char** argv) {
   } else {
     print_text(r, *summary, wall);
   }
-  return 0;
+  return summary->termination == lawsim::Termination::kCompleted ? 0 : kExitEndedEarly;
 }
 
 }  // namespace

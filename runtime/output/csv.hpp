@@ -23,6 +23,14 @@
 
 namespace lawsim {
 
+// The most output intervals (duration / output_dt) a trajectory CSV may span: about 100 000 rows,
+// some tens of megabytes, so that a mistyped output step is refused instead of filling the disk.
+inline constexpr long kMaxTrajectoryRows = 100'000;
+
+inline bool exceeds_row_cap(double duration, double output_dt) {
+  return !(duration / output_dt <= static_cast<double>(kMaxTrajectoryRows));
+}
+
 // {"t", states..., inputs..., ctrl_states..., monitors...}.
 inline std::vector<std::string> trajectory_columns(const std::vector<std::string>& states,
                                                    const std::vector<std::string>& inputs,

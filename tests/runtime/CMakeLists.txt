@@ -1,5 +1,7 @@
 # Tests of the simulation runtime: unit tests of lawsim_core, and tests of the lawsim command line
-# built from the same main.cpp against the fixture registry in fixtures/.
+# built from the same main.cpp against the fixture project in fixtures/ (a spec and two recipes),
+# which the build generates with lawgen: the fixture registry has the shape of the shipped one
+# because the same generator and templates write both.
 
 add_executable(runtime_tests
   test_rk4.cpp
@@ -10,13 +12,35 @@ add_executable(runtime_tests
 target_link_libraries(runtime_tests PRIVATE lawsim_core GTest::gtest_main lawgen_warnings)
 gtest_discover_tests(runtime_tests)
 
-lawsim_add_cli(lawsim_fixture ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/fixture_generated)
+set(fixture_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/dblint.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/recipes/pd.toml
+  ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/recipes/push.toml)
+file(GLOB fixture_templates CONFIGURE_DEPENDS ${LAWGEN_TEMPLATES_DIR}/*.mustache)
+add_custom_command(
+  OUTPUT ${fixture_dir}/registry.hpp ${fixture_dir}/law_table.hpp ${fixture_dir}/dblint/plant.hpp
+         ${fixture_dir}/dblint/laws/pd.hpp ${fixture_dir}/dblint/laws/push.hpp
+  COMMAND lawgen generate ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/dblint.toml --out ${fixture_dir}
+          --templates ${LAWGEN_TEMPLATES_DIR}
+  DEPENDS lawgen ${fixture_sources} ${fixture_templates}
+  COMMENT "Generating the lawsim test fixture from tests/runtime/fixtures/dblint.toml"
+  VERBATIM)
+add_custom_target(lawsim_fixture_generated DEPENDS ${fixture_dir}/registry.hpp)
+lawsim_add_cli(lawsim_fixture ${fixture_dir})
+add_dependencies(lawsim_fixture lawsim_fixture_generated)
 
 add_executable(lawsim_cli_tests test_cli.cpp)
 target_link_libraries(lawsim_cli_tests PRIVATE GTest::gtest_main lawgen_warnings)
-target_compile_definitions(lawsim_cli_tests PRIVATE LAWSIM_FIXTURE_EXE="$<TARGET_FILE:lawsim_fixture>")
+target_compile_definitions(lawsim_cli_tests PRIVATE LAWSIM_FIXTURE_EXE="$<TARGET_FILE:lawsim_fixture>"
+                                                   LAWGEN_VERSION="${PROJECT_VERSION}")
 add_dependencies(lawsim_cli_tests lawsim_fixture)
-gtest_discover_tests(lawsim_cli_tests)
+# gtest_discover_tests would flatten LABELS "cli;quick" into two properties: the labels are set by
+# a file ctest includes after the discovered tests.
+gtest_discover_tests(lawsim_cli_tests TEST_LIST lawsim_cli_test_list)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/lawsim_cli_labels.cmake
+  "set_tests_properties(\${lawsim_cli_test_list} PROPERTIES LABELS \"cli;quick\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/lawsim_cli_labels.cmake)
 
 # lawrun: its library against the generated registry (scenario files, perturbations, region
 # grids, metrics, the report's sections, and the real laws' behaviour), and its command line.

@@ -1,6 +1,7 @@
-// The lawsim command line, built from lawsim/main.cpp against the fixture registry
-// (fixtures/dblint.hpp): exit codes and messages for bad input, the JSON and CSV it writes, and
-// that no CSV is created or changed by a failing invocation.
+// The lawsim command line, built from lawsim/main.cpp against the fixture registry that the build
+// generates with lawgen from fixtures/dblint.toml: exit codes and messages for bad input, the JSON
+// and CSV it writes, how a run that ends early is reported, and that no CSV is created or changed
+// by a failing invocation.
 
 #include <cerrno>
 #include <cmath>
@@ -66,11 +67,12 @@ class LawsimCli : public ::testing::Test {
     return names;
   }
 
-  testjson::Value run_json(const std::vector<std::string>& args) {
+  // Runs with --json; a run that ends before --t-end exits with 3 (see --help).
+  testjson::Value run_json(const std::vector<std::string>& args, int expected_exit = 0) {
     std::vector<std::string> with_json = args;
     with_json.push_back("--json");
     const Result r = run(with_json);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.exit_code, expected_exit) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
     return testjson::parse(r.out);
   }
@@ -78,7 +80,7 @@ class LawsimCli : public ::testing::Test {
   fs::path dir_;
 };
 
-// The fixture's PID law from p(0) = 1, v(0) = xi(0) = 0 (see fixtures/dblint.hpp).
+// The fixture's PID law from p(0) = 1, v(0) = xi(0) = 0 (see fixtures/recipes/pd.toml).
 double pd_position(double k, double t) { return (1.0 + k * t - k * k * t * t) * std::exp(-k * t); }
 double pd_velocity(double k, double t) { return (-3.0 * k * k * t + k * k * k * t * t) * std::exp(-k * t); }
 
@@ -102,7 +104,9 @@ TEST_F(LawsimCli, HelpDocumentsOptionsAndTheParameterConvention) {
   EXPECT_EQ(r.exit_code, 0);
   for (const char* word : {"--law", "--ic", "--ctrl-ic", "--set", "--t-end", "--method", "--csv", "--json", "--repeat",
                            "--list-laws", "--h", "--rtol", "--atol", "--output-dt", "plant.NAME=VALUE",
-                           "law.NAME=VALUE", "followed by the law's own", "sampled:HZ", "Exit status"}) {
+                           "law.NAME=VALUE", "followed by the law's own", "sampled:HZ", "Exit status", "--version",
+                           "declares", "positive", "nonzero", "step_size_too_small", "step_limit", "3 it ended early",
+                           "100000 rows"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }
@@ -178,11 +182,17 @@ TEST_F(LawsimCli, EveryMethodRunsTheLoop) {
   EXPECT_EQ(sampled["summary"]["law_evals"].number, 100);  // once per sample period
 }
 
-TEST_F(LawsimCli, DivergingRunReportsWhereAndStillSucceeds) {
+TEST_F(LawsimCli, VersionIsTheProjectVersion) {
+  const Result r = run({"--version"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, LAWGEN_VERSION "\n");
+}
+
+TEST_F(LawsimCli, DivergingRunReportsWhereAndExitsWith3) {
   // dblint.push: p'' = p from (1, 0): |x|^2 = cosh^2 t + sinh^2 t = cosh 2t, past 1e12 at
   // t = acosh(1e12) / 2.
   const testjson::Value v =
-      run_json({"--law", "dblint.push", "--ic", "1,0", "--t-end", "30", "--method", "rk4", "--h", "1e-3"});
+      run_json({"--law", "dblint.push", "--ic", "1,0", "--t-end", "30", "--method", "rk4", "--h", "1e-3"}, 3);
   const testjson::Value& s = v["summary"];
   EXPECT_EQ(s["termination"].string, "diverged");
   EXPECT_TRUE(s["diverged"].boolean);
@@ -218,19 +228,18 @@ TEST_F(LawsimCli, CsvHasHeaderAndOneRowPerSample) {
   EXPECT_EQ(entries(), std::vector<std::string>{"run.csv"});  // and no temporary left behind
   const auto lines = lines_of(read_file(csv));
   ASSERT_EQ(lines.size(), 1u + 21u);
-  EXPECT_EQ(lines[0], "t,p,v,u,xi,s,energy");
+  EXPECT_EQ(lines[0], "t,p,v,u,xi,s");
   for (std::size_t j = 1; j < lines.size(); ++j) {
     std::vector<double> values;
     std::istringstream in(lines[j]);
     for (std::string field; std::getline(in, field, ',');) values.push_back(std::stod(field));
-    ASSERT_EQ(values.size(), 7u) << lines[j];
+    ASSERT_EQ(values.size(), 6u) << lines[j];
     const double t = values[0];
     EXPECT_NEAR(t, 0.1 * static_cast<double>(j - 1), 1e-12);
     EXPECT_NEAR(values[1], pd_position(1.0, t), 1e-7);
     EXPECT_NEAR(values[2], pd_velocity(1.0, t), 1e-7);
     EXPECT_NEAR(values[3], -(values[4] + 3.0 * values[1] + 3.0 * values[2]), 1e-12);  // u = -(xi + 3p + 3v)
     EXPECT_NEAR(values[5], values[2] + values[1], 1e-12);                              // s = v + k p
-    EXPECT_NEAR(values[6], 0.5 * values[2] * values[2], 1e-12);                        // energy
   }
 }
 
@@ -295,6 +304,109 @@ TEST_F(LawsimCli, AFailingRunNeitherCreatesNorChangesTheCsv) {
   expect_usage_error({"--csv", csv.string(), "--law", "dblint.pd", "--method", "sampled:0"}, {"--method"});
   EXPECT_EQ(read_file(csv), "keep me\n");
   EXPECT_EQ(entries(), std::vector<std::string>{"run.csv"});
+}
+
+TEST_F(LawsimCli, ParameterConstraintsOfTheSpecAndRecipeAreEnforced) {
+  // m is declared positive in fixtures/dblint.toml, k in recipes/pd.toml; a in recipes/push.toml
+  // is unconstrained.
+  const std::string csv = (dir_ / "run.csv").string();
+  expect_usage_error({"--law", "dblint.pd", "--csv", csv, "--set", "m=0"},
+                     {"--set", "parameter 'm' of plant 'dblint' must be positive, got 0"});
+  expect_usage_error({"--law", "dblint.pd", "--csv", csv, "--set", "law.m=-2"},
+                     {"--set", "parameter 'm' of law 'dblint.pd' must be positive, got -2"});
+  expect_usage_error({"--law", "dblint.pd", "--csv", csv, "--set", "k=-1"},
+                     {"--set", "parameter 'k' of law 'dblint.pd' must be positive, got -1"});
+  EXPECT_TRUE(entries().empty());
+  const testjson::Value v = run_json({"--law", "dblint.push", "--set", "a=-1", "--t-end", "1"});
+  EXPECT_EQ(v["parameters"]["law"]["a"].number, -1.0);
+}
+
+TEST_F(LawsimCli, ACsvOverTheRowCapIsRefusedBeforeAnythingRuns) {
+  const fs::path csv = dir_ / "run.csv";
+  expect_usage_error({"--law", "dblint.pd", "--output-dt", "1e-9", "--csv", csv.string()},
+                     {"--output-dt", "100000 CSV rows"});
+  expect_usage_error({"--law", "dblint.pd", "--t-end", "1e6", "--output-dt", "1", "--csv", csv.string()},
+                     {"--output-dt", "100000 CSV rows"});
+  EXPECT_TRUE(entries().empty());
+  // Without --csv there are no rows, so the spacing does not matter.
+  EXPECT_EQ(run_json({"--law", "dblint.pd", "--output-dt", "1e-9", "--t-end", "1"})["summary"]["termination"].string,
+            "completed");
+}
+
+// The CSV's rows as numbers (the header dropped), each checked to have `columns` fields.
+std::vector<std::vector<double>> csv_rows(const fs::path& path, std::size_t columns) {
+  std::vector<std::vector<double>> rows;
+  const auto lines = lines_of(read_file(path));
+  for (std::size_t j = 1; j < lines.size(); ++j) {
+    std::vector<double> values;
+    std::istringstream in(lines[j]);
+    for (std::string field; std::getline(in, field, ',');) values.push_back(std::stod(field));
+    EXPECT_EQ(values.size(), columns) << lines[j];
+    rows.push_back(values);
+  }
+  return rows;
+}
+
+TEST_F(LawsimCli, ARunThatEndsEarlyReportsItsStatusAndWritesTheCsvUpToThere) {
+  struct Case {
+    const char* why;
+    std::vector<std::string> args;
+    const char* termination;
+    bool at_start;  // the run cannot take a single step
+  };
+  const std::vector<Case> cases{
+      {"|x| passes the divergence bound", {"--law", "dblint.push", "--ic", "1,0", "--t-end", "30"}, "diverged", false},
+      {"an initial state past the bound", {"--law", "dblint.pd", "--ic", "1e300,0"}, "diverged", true},
+      {"an infinite input (k^2 overflows)", {"--law", "dblint.pd", "--ic", "1,0", "--set", "k=1e200"}, "diverged", true},
+      {"a right-hand side that overflows the step control",
+       {"--law", "dblint.push", "--ic", "1,0", "--set", "a=1e300"},
+       "step_size_too_small",
+       true},
+      {"the step limit", {"--law", "dblint.pd", "--ic", "1,0", "--max-steps", "10"}, "step_limit", false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.why);
+    const fs::path csv = dir_ / "run.csv";
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"--output-dt", "0.1", "--csv", csv.string()});
+    const testjson::Value v = run_json(args, 3);
+    const testjson::Value& s = v["summary"];
+    EXPECT_EQ(s["termination"].string, c.termination);
+    const double stop = s["final_time"].number;
+    EXPECT_LT(stop, v["t_end"].number);
+    if (c.at_start) {
+      EXPECT_EQ(stop, 0.0);
+    } else {
+      EXPECT_GT(stop, 0.0);
+    }
+    EXPECT_EQ(s["diverged"].boolean, std::string(c.termination) == "diverged");
+
+    // Every output time before the stop, then a last row at the stop.
+    const bool pd = args[1] == "dblint.pd";
+    const auto rows = csv_rows(csv, pd ? 6u : 4u);
+    ASSERT_FALSE(rows.empty());
+    for (std::size_t j = 0; j + 1 < rows.size(); ++j) EXPECT_NEAR(rows[j][0], 0.1 * static_cast<double>(j), 1e-12);
+    EXPECT_EQ(rows.back()[0], stop);
+    EXPECT_EQ(rows.size(), static_cast<std::size_t>(std::ceil(stop / 0.1 - 1e-9)) + 1u);
+    fs::remove(csv);
+  }
+}
+
+TEST_F(LawsimCli, TheTextSummaryOfARunThatEndsEarlySaysHow) {
+  const Result r = run({"--law", "dblint.push", "--ic", "1,0", "--t-end", "30"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("dblint.push on dblint, dopri5, t = 0 .. 30: diverged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("diverged at t = "), std::string::npos) << r.out;
+}
+
+TEST_F(LawsimCli, AFarEndTimeDoesNotStopTheRunAtItsStart) {
+  // With k = 1e6 the loop's poles at -1e6 need steps below 3.3e-6; a step floor of 16 eps t_end
+  // (3.6e-6 at t_end = 1e9) used to stop the run at t = 0 with step_size_too_small.
+  const testjson::Value v =
+      run_json({"--law", "dblint.pd", "--ic", "1,0", "--set", "k=1e6", "--t-end", "1e9", "--max-steps", "1000"}, 3);
+  EXPECT_EQ(v["summary"]["termination"].string, "step_limit");
+  EXPECT_EQ(v["summary"]["accepted_steps"].number, 1000);
+  EXPECT_GT(v["summary"]["final_time"].number, 0.0);
 }
 
 }  // namespace

@@ -243,6 +243,27 @@ TEST(Dopri5, FailsCleanlyWhenTheStartIsNotFinite) {
   EXPECT_EQ(solver.t(), 0.0);
 }
 
+TEST(Dopri5, AFarStopTimeDoesNotForbidTheSmallStepsNearTheStart) {
+  // y' = -1e8 y needs steps below the stability bound 3.3e-8, far below 16 eps t_stop = 3.6e-6:
+  // the step floor must follow t and the step scale, not t_stop.
+  const auto f = [](double, const VectorXd& y, VectorXd& dy) { dy[0] = -1e8 * y[0]; };
+  Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
+  solver.start(f, 0.0, VectorXd::Ones(1));
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(solver.step(f, 1e9), StepStatus::kAccepted) << "step " << i;
+  EXPECT_GT(solver.t(), 0.0);
+  EXPECT_NEAR(solver.y()[0], std::exp(-1e8 * solver.t()), 1e-7);
+}
+
+TEST(Dopri5, FailsCleanlyWhenTheStartingStepUnderflowsToZero) {
+  // f / tolerance overflows, so the starting-step heuristic gives 0: a zero step must fail, not
+  // be accepted without moving t.
+  const auto f = [](double, const VectorXd&, VectorXd& dy) { dy[0] = 1e300; };
+  Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
+  solver.start(f, 0.0, VectorXd::Zero(1));
+  EXPECT_EQ(solver.step(f, 1.0), StepStatus::kStepSizeTooSmall);
+  EXPECT_EQ(solver.t(), 0.0);
+}
+
 TEST(Dopri5, WorksWithFixedSizeVectors) {
   using Vec2 = Eigen::Vector2d;
   const auto f = [](double, const Vec2& y, Vec2& dy) { dy << y[1], -y[0]; };
