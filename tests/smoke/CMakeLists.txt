@@ -1,0 +1,23 @@
+# Smoke tests of the shipped executables (build/generator/lawgen, build/runtime/lawsim,
+# build/runtime/lawrun) on the real generated registry and the shipped examples: what a user runs
+# first must not crash, and must say what it does.
+
+if(TARGET lawsim AND TARGET lawrun)
+  add_executable(smoke_tests test_smoke.cpp)
+  target_include_directories(smoke_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
+  target_link_libraries(smoke_tests PRIVATE GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(smoke_tests PRIVATE
+    LAWGEN_EXE="$<TARGET_FILE:lawgen>"
+    LAWSIM_EXE="$<TARGET_FILE:lawsim>"
+    LAWRUN_EXE="$<TARGET_FILE:lawrun>"
+    LAWGEN_VERSION="${PROJECT_VERSION}"
+    LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}"
+    LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}")
+  add_dependencies(smoke_tests lawgen lawsim lawrun)
+  # gtest_discover_tests would flatten LABELS "cli;quick" into two properties: the labels are set
+  # by a file ctest includes after the discovered tests.
+  gtest_discover_tests(smoke_tests TEST_LIST smoke_test_list)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/smoke_labels.cmake
+    "set_tests_properties(\${smoke_test_list} PROPERTIES LABELS \"cli;quick\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/smoke_labels.cmake)
+endif()
