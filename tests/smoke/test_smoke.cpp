@@ -135,15 +135,14 @@ TEST_F(Smoke, LawsimEnforcesTheConstraintsOfTheSpecAndRecipe) {
 }
 
 TEST_F(Smoke, LawsimStepsFromTheStartOfAFarEndTime) {
-  // From the origin the steps grow tenfold each and reach 1e9 at once; from fig. 4.7's start they
-  // must stay small for a while, which a step floor of 16 eps t_end (3.6e-6) used to forbid.
-  const Result r = run(LAWSIM_EXE, {"--law", "pvtol.flat_bs", "--ic", "1,0,0.3,0,0,0", "--t-end", "1e9", "--max-steps",
-                                    "1000", "--json"});
-  EXPECT_EQ(r.exit_code, 3) << r.err;
+  // From the hover the steps grow tenfold each and reach t_end in a few; a step floor of
+  // 16 eps t_end (3.6e-6) used to stop this run at t = 0 with step_size_too_small.
+  const Result r = run(LAWSIM_EXE, {"--law", "pvtol.flat_bs", "--t-end", "1e9", "--max-steps", "1000", "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   const testjson::Value v = testjson::parse(r.out);
-  EXPECT_EQ(v["summary"]["termination"].string, "step_limit");
-  EXPECT_EQ(v["summary"]["accepted_steps"].number, 1000);
-  EXPECT_GT(v["summary"]["final_time"].number, 0.0);
+  EXPECT_EQ(v["summary"]["termination"].string, "completed");
+  EXPECT_EQ(v["summary"]["final_time"].number, 1e9);
+  EXPECT_LT(v["summary"]["accepted_steps"].number, 1000);
 }
 
 TEST_F(Smoke, LawsimRefusesACsvThatWouldFillTheDisk) {
