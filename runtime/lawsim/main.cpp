@@ -67,16 +67,18 @@ Summary:
   time, and a last row there) are written in full. The CSV may have at most {max_rows} rows
   (--t-end / --output-dt).
 
-Exit status:
-  0 the run completed, 3 it ended early (diverged, step_size_too_small or step_limit; the output
-  is written), 1 the output could not be written, 2 bad input (nothing is run and no file is
-  created or changed).)";
+Exit status (the same convention for lawgen, lawsim and lawrun):
+  0 the run completed; 1 it ended early (diverged, step_size_too_small or step_limit; the output
+  is written); 2 bad input (nothing is run and no file is created or changed); 4 the output could
+  not be written.)";
 
 // A run that ended before --t-end (see kFooter).
-constexpr int kExitEndedEarly = 3;
+constexpr int kExitEndedEarly = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitWriteFailed = 4;
 
 // Bad input: one line on stderr and exit status 2. Any other exception (a failed write) is
-// reported the same way with exit status 1.
+// reported the same way with exit status 4.
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -506,9 +508,9 @@ int main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const UsageError& e) {
     fmt::print(stderr, "lawsim: error: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "lawsim: error: {}\n", e.what());
-    return 1;
+    return kExitWriteFailed;
   }
 }

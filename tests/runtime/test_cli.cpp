@@ -188,11 +188,11 @@ TEST_F(LawsimCli, VersionIsTheProjectVersion) {
   EXPECT_EQ(r.out, LAWGEN_VERSION "\n");
 }
 
-TEST_F(LawsimCli, DivergingRunReportsWhereAndExitsWith3) {
+TEST_F(LawsimCli, DivergingRunReportsWhereAndExitsWith1) {
   // dblint.push: p'' = p from (1, 0): |x|^2 = cosh^2 t + sinh^2 t = cosh 2t, past 1e12 at
   // t = acosh(1e12) / 2.
   const testjson::Value v =
-      run_json({"--law", "dblint.push", "--ic", "1,0", "--t-end", "30", "--method", "rk4", "--h", "1e-3"}, 3);
+      run_json({"--law", "dblint.push", "--ic", "1,0", "--t-end", "30", "--method", "rk4", "--h", "1e-3"}, 1);
   const testjson::Value& s = v["summary"];
   EXPECT_EQ(s["termination"].string, "diverged");
   EXPECT_TRUE(s["diverged"].boolean);
@@ -369,7 +369,7 @@ TEST_F(LawsimCli, ARunThatEndsEarlyReportsItsStatusAndWritesTheCsvUpToThere) {
     const fs::path csv = dir_ / "run.csv";
     std::vector<std::string> args = c.args;
     args.insert(args.end(), {"--output-dt", "0.1", "--csv", csv.string()});
-    const testjson::Value v = run_json(args, 3);
+    const testjson::Value v = run_json(args, 1);
     const testjson::Value& s = v["summary"];
     EXPECT_EQ(s["termination"].string, c.termination);
     const double stop = s["final_time"].number;
@@ -394,7 +394,7 @@ TEST_F(LawsimCli, ARunThatEndsEarlyReportsItsStatusAndWritesTheCsvUpToThere) {
 
 TEST_F(LawsimCli, TheTextSummaryOfARunThatEndsEarlySaysHow) {
   const Result r = run({"--law", "dblint.push", "--ic", "1,0", "--t-end", "30"});
-  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.out.find("dblint.push on dblint, dopri5, t = 0 .. 30: diverged"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("diverged at t = "), std::string::npos) << r.out;
 }
@@ -403,7 +403,7 @@ TEST_F(LawsimCli, AFarEndTimeDoesNotStopTheRunAtItsStart) {
   // With k = 1e6 the loop's poles at -1e6 need steps below 3.3e-6; a step floor of 16 eps t_end
   // (3.6e-6 at t_end = 1e9) used to stop the run at t = 0 with step_size_too_small.
   const testjson::Value v =
-      run_json({"--law", "dblint.pd", "--ic", "1,0", "--set", "k=1e6", "--t-end", "1e9", "--max-steps", "1000"}, 3);
+      run_json({"--law", "dblint.pd", "--ic", "1,0", "--set", "k=1e6", "--t-end", "1e9", "--max-steps", "1000"}, 1);
   EXPECT_EQ(v["summary"]["termination"].string, "step_limit");
   EXPECT_EQ(v["summary"]["accepted_steps"].number, 1000);
   EXPECT_GT(v["summary"]["final_time"].number, 0.0);
