@@ -67,7 +67,7 @@ class LawsimCli : public ::testing::Test {
     return names;
   }
 
-  // Runs with --json; a run that ends before --t-end exits with 3 (see --help).
+  // Runs with --json; a run that ends before --t-end exits with 1 (see --help).
   testjson::Value run_json(const std::vector<std::string>& args, int expected_exit = 0) {
     std::vector<std::string> with_json = args;
     with_json.push_back("--json");
