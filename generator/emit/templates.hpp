@@ -1,6 +1,10 @@
 // The target-language text of every generated file lives in templates/ (mustache, rendered with
-// mstch); the engine only computes. A TemplateSet loads a template and the partials it uses
-// (banner, function, ...) from one folder. Values are inserted verbatim: code is not HTML.
+// mstch); the engine only computes. A TemplateSet loads every template of one folder (those whose
+// name has no second extension, "banner.mustache", are also partials) and validates each when
+// loading: sections balanced and closed with their own name, every partial known, no delimiter
+// change; a malformed template is a SpecError naming its file and line. Values are inserted
+// verbatim: text from specs reaches templates only as escape.hpp's per-context forms
+// ({{title.cxx_comment}}, {{title.markdown}}, ...), chosen by the template.
 #pragma once
 
 #include <mstch/mstch.hpp>
@@ -20,10 +24,9 @@ class TemplateSet {
   const std::string& folder() const { return folder_; }
 
  private:
-  std::string load(const std::string& name) const;
-
   std::string folder_;
-  std::map<std::string, std::string> partials_;
+  std::map<std::string, std::string> templates_;  // file name -> text
+  std::map<std::string, std::string> partials_;   // "banner" -> text
 };
 
 }  // namespace lawgen::emit
