@@ -57,8 +57,8 @@ void fsync_path(const fs::path& p) {
 
 bool lexists(const fs::path& p, struct stat* st) { return ::lstat(p.c_str(), st) == 0; }
 
-// Whether every component of `rel` below `root` that exists is a real directory or (the last
-// one) not a symlink: so that following `root / rel` never leaves `root`.
+// Whether no existing component of `rel` below `root` is a symlink, so that following
+// `root / rel` never leaves `root`.
 bool no_symlink_below(const fs::path& root, const fs::path& rel) {
   fs::path p = root;
   for (const auto& part : rel) {
@@ -147,7 +147,8 @@ void read_manifest(OldFolder& old) {
     if (!is_confined_relative_path(entry, &why))
       refuse(path, "entry '" + entry + "' is not a path inside the folder (" + why +
                        "); lawgen deletes what its MANIFEST lists, so it refuses to write: fix or remove the entry", line);
-    if (!no_symlink_below(old.root, entry))
+    // Its directories must be real ones; the entry itself may be a link: it is replaced, never followed.
+    if (!no_symlink_below(old.root, fs::path(entry).parent_path()))
       refuse(path, "entry '" + entry + "' goes through a symbolic link; lawgen never follows one out of the folder: "
                    "fix or remove the entry", line);
     old.owned.insert(entry);
