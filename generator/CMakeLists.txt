@@ -44,6 +44,7 @@ add_library(lawgen_core STATIC
   emit/cxx_printer.cpp
   emit/math_printer.cpp
   emit/function_emitter.cpp
+  emit/escape.cpp
   emit/templates.cpp
   emit/output_set.cpp
   emit/codegen.cpp

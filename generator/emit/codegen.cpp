@@ -1,5 +1,6 @@
 #include "emit/codegen.hpp"
 
+#include "emit/escape.hpp"
 #include "emit/function_emitter.hpp"
 #include "report/derivation_report.hpp"
 #include "emit/math_printer.hpp"
@@ -10,18 +11,8 @@ namespace lawgen::emit {
 
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
+// Text from the spec reaches templates as text_node()s (escape.hpp), the template choosing the
+// context; identifiers (validated at spec load) and computed code are inserted as they are.
 
 // A double literal: the shortest decimal that reads back exactly, with a ".0" if it needs one.
 std::string shortest(double v) {
@@ -30,9 +21,10 @@ std::string shortest(double v) {
   return s;
 }
 
+// The initializer of a const char* array: string literals separated by commas.
 std::string name_list(const std::vector<std::string>& names) {
   std::string s;
-  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + quoted(names[i]);
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + cxx_string(names[i]);
   return s;
 }
 
@@ -49,16 +41,19 @@ mstch::array lines(const std::vector<std::string>& v) {
   return a;
 }
 
+// function.mustache puts each doc line after "/// ": the lines are escaped for a C++ comment here.
 mstch::map function_context(const EmittedFunction& f, const std::vector<std::string>& doc) {
+  std::vector<std::string> comment_lines;
+  for (const auto& d : doc) comment_lines.push_back(cxx_comment(d));
   return mstch::map{{"name", f.name},
                     {"parameters", f.parameters},
                     {"ops", std::to_string(f.ops)},
-                    {"doc", lines(doc)},
+                    {"doc", lines(comment_lines)},
                     {"body", lines(f.body)}};
 }
 
 mstch::map banner(const CodegenOptions& o, const std::string& spec, const std::string& hash) {
-  return mstch::map{{"version", o.version}, {"spec", spec}, {"spec_hash", hash}};
+  return mstch::map{{"version", o.version}, {"spec", text_node(spec)}, {"spec_hash", hash}};
 }
 
 void merge(mstch::map& into, const mstch::map& from) {
@@ -126,7 +121,7 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
 
   const SourceFile* src = source(project, p.source);
   mstch::map ctx{{"namespace", p.name},
-                 {"title", p.title},
+                 {"title", text_node(p.title)},
                  {"num_states", std::to_string(p.state.size())},
                  {"num_inputs", std::to_string(p.input.size())},
                  {"num_params", std::to_string(p.params.size())},
@@ -135,7 +130,7 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
                  {"input_names", name_list(names_of(p.input))},
                  {"param_names", name_list(pnames)},
                  {"param_defaults", def_list},
-                 {"param_doc", lines(param_doc(params))},
+                 {"param_doc", text_nodes(param_doc(params))},
                  {"function", function_context(f, doc)}};
   merge(ctx, banner(o, src ? src->label : p.source, src ? src->fingerprint : project.fingerprint));
   return t.render("plant.hpp.mustache", ctx);
@@ -204,7 +199,7 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
     if (const SourceFile* s = source(project, a)) srcs.push_back(s);
   mstch::map ctx{{"namespace", l.identifier()},
                  {"qualified_name", l.qualified_name()},
-                 {"title", l.title},
+                 {"title", text_node(l.title)},
                  {"plant", p.name},
                  {"num_states", std::to_string(p.state.size())},
                  {"num_inputs", std::to_string(p.input.size())},
@@ -218,7 +213,7 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
                  {"ctrl_init", init_list},
                  {"param_names", name_list(pnames)},
                  {"param_defaults", def_list},
-                 {"param_doc", lines(param_doc(params))},
+                 {"param_doc", text_nodes(param_doc(params))},
                  {"monitor_names", name_list(mon_names)},
                  {"eval", function_context(eval, eval_doc)},
                  {"monitors", function_context(monitors, mon_doc)},
@@ -234,8 +229,8 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
     includes.push_back(plant_header(p));
     plants.push_back(mstch::map{{"id", p.name},
                                 {"namespace", p.name},
-                                {"name", quoted(p.name)},
-                                {"title", quoted(p.title)},
+                                {"name", text_node(p.name)},
+                                {"title", text_node(p.title)},
                                 {"has_params", !p.params.empty()}});
   }
   for (const auto& l : project.laws) {
@@ -243,8 +238,8 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
     laws.push_back(mstch::map{{"id", l.identifier()},
                               {"namespace", l.identifier()},
                               {"plant_id", l.plant->name},
-                              {"name", quoted(l.qualified_name())},
-                              {"title", quoted(l.title)},
+                              {"name", text_node(l.qualified_name())},
+                              {"title", text_node(l.title)},
                               {"has_ctrl", !l.ctrl_state.empty()},
                               {"has_params", !(l.params.empty() && l.plant->params.empty())},
                               {"has_monitors", !l.monitors.empty()}});

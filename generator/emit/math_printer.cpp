@@ -1,5 +1,6 @@
 #include "emit/math_printer.hpp"
 
+#include "emit/escape.hpp"
 #include "symbolic/traverse.hpp"
 
 #include <algorithm>
@@ -161,8 +162,9 @@ std::string print_with_order(const GiNaC::ex& e, const SymbolOrder& order, MathS
   auto spell = [&](const GiNaC::ex& s) {
     const std::string name = GiNaC::ex_to<GiNaC::symbol>(s).get_name();
     if (style == MathStyle::Text) return name;
+    // A spelling comes from the spec: confined, so that it cannot unbalance the expression around it.
     for (const auto& [sym, tex] : order.latex)
-      if (sym.is_equal(s)) return tex;
+      if (sym.is_equal(s)) return latex_math(tex);
     std::ostringstream os;
     os << GiNaC::latex << s;
     return os.str();

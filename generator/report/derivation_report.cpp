@@ -4,31 +4,14 @@
 #include <map>
 #include <set>
 
+#include "emit/escape.hpp"
+
 namespace lawgen::report {
 
 namespace {
 
-// Markdown tables split cells at '|': write LaTeX bars as \vert there.
-std::string cell(const std::string& tex) {
-  std::string out;
-  for (size_t i = 0; i < tex.size(); ++i) {
-    if (tex.compare(i, 6, "\\left|") == 0) {
-      out += "\\left\\vert ";
-      i += 5;
-    } else if (tex.compare(i, 7, "\\right|") == 0) {
-      out += "\\right\\vert ";
-      i += 6;
-    } else if (tex[i] == '|') {
-      out += "\\vert ";
-    } else {
-      out += tex[i];
-    }
-  }
-  return out;
-}
-
-std::string math(const std::string& tex) { return tex.empty() ? "" : "$" + cell(tex) + "$"; }
-std::string text(const std::string& s) { return cell(s); }
+// A LaTeX math cell: false when there is none, so that the template writes no empty $$.
+mstch::node math(const std::string& tex) { return tex.empty() ? mstch::node(false) : mstch::node(emit::text_node(tex)); }
 
 std::string eq_label(const std::string& eq) {
   return (!eq.empty() && (std::isdigit(static_cast<unsigned char>(eq[0])))) ? "(" + eq + ")" : eq;
@@ -119,61 +102,59 @@ std::vector<std::string> design_verdicts(const Project& project) {
   return out;
 }
 
+// Every text reaches the template as a text_node (escape.hpp): the template writes it as
+// Markdown ({{x.markdown}}) or as LaTeX math ({{latex}} inside {{#x}}$...${{/x}}). Law names are
+// identifiers, validated at spec load, and stand as they are in code spans.
 std::string derivation_report(const Project& project, const emit::TemplateSet& templates, const std::string& version) {
-  mstch::array summary, errata, designs;
-  for (const auto& s : design_verdicts(project)) summary.push_back(s);
+  using emit::text_node;
+  const mstch::array summary = emit::text_nodes(design_verdicts(project));
+  mstch::array errata, designs;
 
   std::map<Verdict, int> totals;
   for (const auto& d : project.designs) {
     for (const auto& c : d.claims) {
       ++totals[c.verdict];
       if (c.verdict == Verdict::Agrees) continue;
-      errata.push_back(mstch::map{{"design", design_name(d)},
-                                  {"eq", eq_label(c.eq)},
-                                  {"what", text(c.what)},
+      errata.push_back(mstch::map{{"design", text_node(design_name(d))},
+                                  {"eq", text_node(eq_label(c.eq))},
+                                  {"what", text_node(c.what)},
                                   {"thesis", math(c.thesis_tex)},
                                   {"correct", math(c.derived_tex)},
-                                  {"verdict", verdict_name(c.verdict)}});
+                                  {"verdict", text_node(verdict_name(c.verdict))}});
     }
 
-    mstch::array steps, claims, checks, assumptions, laws;
-    for (const auto& s : d.steps) {
-      mstch::array lines, notes;
-      for (const auto& m : s.math) lines.push_back(m);
-      for (const auto& n : s.notes) notes.push_back(n);
-      steps.push_back(mstch::map{{"title", s.title}, {"name", s.name}, {"kind", s.kind}, {"math", lines}, {"notes", notes}});
-    }
+    mstch::array steps, claims, checks, laws;
+    for (const auto& s : d.steps)
+      steps.push_back(mstch::map{{"title", text_node(s.title)}, {"math", emit::text_nodes(s.math)}, {"notes", emit::text_nodes(s.notes)}});
     for (const auto& c : d.claims)
-      claims.push_back(mstch::map{{"eq", eq_label(c.eq)},
-                                  {"what", text(c.what)},
+      claims.push_back(mstch::map{{"eq", text_node(eq_label(c.eq))},
+                                  {"what", text_node(c.what)},
                                   {"thesis", math(c.thesis_tex)},
-                                  {"derived", c.verdict == Verdict::Agrees && c.kind == "expression" ? std::string("same")
-                                                                                                     : math(c.derived_tex)},
-                                  {"difference", math(c.difference_tex)},
-                                  {"verdict", verdict_name(c.verdict)},
-                                  {"note", text(c.note)}});
+                                  {"derived_same", c.verdict == Verdict::Agrees && c.kind == "expression"},
+                                  {"derived", math(c.derived_tex)},
+                                  {"verdict", text_node(verdict_name(c.verdict))},
+                                  {"note", text_node(c.note)}});
     for (const auto& lc : d.law_checks)
-      checks.push_back(mstch::map{{"law", lc.law == "thesis" ? std::string("as printed") : std::string("as derived")},
-                                  {"model", lc.model},
-                                  {"result", std::string(!lc.decided ? "undecided" : lc.holds ? "holds" : "fails")},
-                                  {"detail", text(lc.detail)}});
-    for (const auto& a : d.assumptions) assumptions.push_back(a);
+      checks.push_back(mstch::map{{"law", text_node(lc.law == "thesis" ? "as printed" : "as derived")},
+                                  {"model", text_node(lc.model)},
+                                  {"result", text_node(!lc.decided ? "undecided" : lc.holds ? "holds" : "fails")},
+                                  {"detail", text_node(lc.detail)}});
     for (const auto& l : d.laws) laws.push_back(l);
-    designs.push_back(mstch::map{{"name", design_name(d)},
-                                 {"source", d.source},
-                                 {"summary", d.summary},
+    designs.push_back(mstch::map{{"name", text_node(design_name(d))},
+                                 {"source", text_node(d.source)},
+                                 {"summary", text_node(d.summary)},
                                  {"has_claims", !d.claims.empty()},
                                  {"steps", steps},
                                  {"claims", claims},
                                  {"checks", checks},
                                  {"has_checks", !d.law_checks.empty()},
-                                 {"assumptions", assumptions},
+                                 {"assumptions", emit::text_nodes(d.assumptions)},
                                  {"has_assumptions", !d.assumptions.empty()},
                                  {"laws", laws},
                                  {"has_laws", !d.laws.empty()}});
   }
   mstch::map ctx{{"version", version},
-                 {"spec", project.label},
+                 {"spec", text_node(project.label)},
                  {"spec_hash", project.fingerprint},
                  {"summary", summary},
                  {"errata", errata},
