@@ -42,3 +42,27 @@ endfunction()
 
 lawgen_generated_project_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
 lawgen_generated_project_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
+
+# Security: spec text escaped per target context, and the output folder written all-or-nothing
+# and only inside --out; both against the shipped lawgen. The SIGKILL and concurrency tests run
+# PVTOL generations many times (about a minute): labelled slow.
+add_executable(security_tests test_escape.cpp test_output_set.cpp)
+target_link_libraries(security_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
+target_compile_definitions(security_tests PRIVATE
+  LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
+  LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}"
+  LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  LAWGEN_TEST_CXX="${CMAKE_CXX_COMPILER}"
+  LAWGEN_INSTANTIATE_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp"
+  LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
+add_dependencies(security_tests lawgen)
+# gtest_discover_tests flattens a list in PROPERTIES (LABELS "a;b" becomes LABELS a, b = ...):
+# the labels are set by a file ctest includes after the discovered tests.
+gtest_discover_tests(security_tests TEST_FILTER "-OutputSetSlow.*" TEST_LIST security_quick_tests
+  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(security_tests TEST_FILTER "OutputSetSlow.*" TEST_LIST security_slow_tests
+  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/security_test_labels.cmake
+  "set_tests_properties(\${security_quick_tests} PROPERTIES LABELS \"quick;cli;security\")\n"
+  "set_tests_properties(\${security_slow_tests} PROPERTIES LABELS \"cli;security;slow\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/security_test_labels.cmake)
