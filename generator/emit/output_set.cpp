@@ -50,7 +50,7 @@ class Fd {
 };
 
 void fsync_path(const fs::path& p) {
-  const Fd fd(::open(p.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW));
+  const Fd fd(::open(p.c_str(), O_RDONLY | O_CLOEXEC));
   if (fd.get() < 0) fail("cannot open", p, errno);
   if (::fsync(fd.get()) != 0) fail("cannot fsync", p, errno);
 }
@@ -265,15 +265,6 @@ int OutputSet::write(const std::string& folder, const std::string& manifest_head
   const fs::path parent = root.parent_path().empty() ? fs::path(".") : root.parent_path();
   fs::create_directories(parent);
 
-  struct stat root_st {};
-  const bool root_exists = lexists(root, &root_st);
-  if (root_exists && !S_ISDIR(root_st.st_mode)) refuse(root, "the output folder exists and is not a directory");
-  if (root_exists) {
-    const fs::path here = fs::current_path(), there = fs::canonical(root);
-    if (std::mismatch(there.begin(), there.end(), here.begin(), here.end()).first == there.end())
-      refuse(root, "the output folder contains the current directory; lawgen replaces the whole folder: run it from elsewhere");
-  }
-
   // One writer at a time; the lock file stays (removing it would let two writers lock two files).
   const fs::path lock_path = parent / (name + ".lawgen-lock");
   const Fd lock(::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0666));
@@ -282,6 +273,14 @@ int OutputSet::write(const std::string& folder, const std::string& manifest_head
     if (errno == EWOULDBLOCK)
       refuse(root, "another lawgen is writing this folder (it holds " + lock_path.string() + "); try again when it is done");
     fail("cannot lock", lock_path, errno);
+  }
+  struct stat root_st {};
+  const bool root_exists = lexists(root, &root_st);
+  if (root_exists && !S_ISDIR(root_st.st_mode)) refuse(root, "the output folder exists and is not a directory");
+  if (root_exists) {
+    const fs::path here = fs::current_path(), there = fs::canonical(root);
+    if (std::mismatch(there.begin(), there.end(), here.begin(), here.end()).first == there.end())
+      refuse(root, "the output folder contains the current directory; lawgen replaces the whole folder: run it from elsewhere");
   }
   const std::string stage_prefix = "." + name + kStageInfix;
   remove_stale_stages(parent, stage_prefix);

@@ -56,8 +56,9 @@ void validate(const fs::path& file, const std::string& text, const std::map<std:
     const bool triple = text.compare(tag, 3, "{{{") == 0;
     const std::string close = triple ? "}}}" : "}}";
     const size_t end = text.find(close, tag);
-    if (end == std::string::npos) error(tag, "tag '{{' is never closed with '" + close + "'");
     const std::string inner = text.substr(tag + (triple ? 3 : 2), end - tag - (triple ? 3 : 2));
+    if (end == std::string::npos || inner.find("{{") != std::string::npos)
+      error(tag, "tag '{{' is never closed with '" + close + "'");
     const char sigil = inner.empty() ? '\0' : inner[0];
     const bool has_sigil = sigil != '\0' && std::string("#^/>&=!").find(sigil) != std::string::npos;
     const std::string name = trimmed(has_sigil ? inner.substr(1) : inner);

@@ -46,12 +46,13 @@ lawgen_generated_project_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAW
 # Security: spec text escaped per target context, and the output folder written all-or-nothing
 # and only inside --out; both against the shipped lawgen. The SIGKILL and concurrency tests run
 # PVTOL generations many times (about a minute): labelled slow.
-add_executable(security_tests test_escape.cpp test_output_set.cpp)
+add_executable(security_tests test_escape.cpp test_output_set.cpp test_templates.cpp)
 target_link_libraries(security_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
 target_compile_definitions(security_tests PRIVATE
   LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
   LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}"
   LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  LAWGEN_TEMPLATES_DIR="${LAWGEN_TEMPLATES_DIR}"
   LAWGEN_TEST_CXX="${CMAKE_CXX_COMPILER}"
   LAWGEN_INSTANTIATE_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
