@@ -41,7 +41,8 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
     lawrun/report_json.cpp
     lawrun/report_robustness.cpp
     lawrun/report_region.cpp
-    lawrun/plots.cpp)
+    lawrun/plots.cpp
+    lawrun/output_folder.cpp)
   target_include_directories(lawrun_lib PUBLIC ${LAWGEN_GENERATED_DIR})
   target_link_libraries(lawrun_lib
     PUBLIC lawsim_core

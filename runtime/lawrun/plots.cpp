@@ -256,16 +256,32 @@ mstch::map figure_node(const Figure& figure, const Scenario& scenario, const Swe
   };
 }
 
-// Every value lands inside a single-quoted gnuplot string, where a quote is written twice.
-std::string render_gnuplot(const std::string& template_text, const mstch::map& context) {
-  mstch::config::escape = [](const std::string& text) {
-    std::string escaped;
-    for (const char ch : text) {
-      if (ch == '\'') escaped += '\'';
+}  // namespace
+
+std::string gnuplot_quoted(const std::string& text) {
+  std::string escaped;
+  for (const char ch : text) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (ch == '\'') {
+      // gnuplot 5.4's scanner mis-reads a doubled quote at the start of a string or next to
+      // another (print '''a' is '' then 'a'), so a quote is drawn as the typographic one.
+      escaped += "\u2019";
+    } else if (byte < 0x20 || byte == 0x7f) {
+      // A newline or CR would end the command and start another; the other control characters
+      // have no business in a label.
+      escaped += ' ';
+    } else {
       escaped += ch;
     }
-    return escaped;
-  };
+  }
+  return escaped;
+}
+
+namespace {
+
+// Every {{value}} of the templates lands inside a single-quoted gnuplot string.
+std::string render_gnuplot(const std::string& template_text, const mstch::map& context) {
+  mstch::config::escape = gnuplot_quoted;
   return mstch::render(template_text, context);
 }
 

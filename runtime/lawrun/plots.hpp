@@ -23,6 +23,16 @@
 
 namespace lawrun {
 
+// `text` for the inside of a single-quoted gnuplot string, where gnuplot substitutes nothing (no
+// backquotes, no @macros, no backslash escapes: all of these work in double quotes) and only the
+// quote itself is special: it becomes the typographic ’ (a doubled quote, gnuplot's escape, is
+// not scanned reliably), and line breaks and other control characters, which would end the
+// command, become spaces. The
+// templates insert every value ({{value}}) so; a template must not use {{{value}}} or {{&value}},
+// nor a value outside quotes. The terminals are noenhanced, so that {, }, ^, _, @, & and ~ in a
+// label are drawn as written.
+std::string gnuplot_quoted(const std::string& text);
+
 // gnuplot could not be started or failed.
 class PlotError : public std::runtime_error {
  public:

@@ -1,11 +1,15 @@
 #include "lawrun/scenario.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <iterator>
 #include <set>
-#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -15,11 +19,34 @@
 namespace lawrun {
 
 std::string read_input_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot read {}", path, what));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; regular files ignore it.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) throw InputError(fmt::format("{}: cannot read {}: {}", path, what, std::strerror(errno)));
+  const auto fail = [&](const std::string& problem) {
+    ::close(fd);
+    throw InputError(fmt::format("{}: cannot read {}: {}", path, what, problem));
+  };
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) fail(std::strerror(errno));
+  // A folder, a device (/dev/zero, a terminal) or a pipe has no size to check, or none at all.
+  if (!S_ISREG(info.st_mode)) fail("not a regular file");
+  if (static_cast<std::uintmax_t>(info.st_size) > limits::kMaxInputBytes) {
+    fail(fmt::format("{} bytes, more than the {} an input may have", info.st_size, limits::kMaxInputBytes));
+  }
+  // The file may grow while it is read: never more than the limit.
+  std::string text(limits::kMaxInputBytes + 1, '\0');
+  std::size_t size = 0;
+  while (size < text.size()) {
+    const ssize_t got = ::read(fd, text.data() + size, text.size() - size);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) fail(std::strerror(errno));
+    if (got == 0) break;
+    size += static_cast<std::size_t>(got);
+  }
+  if (size > limits::kMaxInputBytes) fail(fmt::format("more than the {} bytes an input may have", limits::kMaxInputBytes));
+  ::close(fd);
+  text.resize(size);
+  return text;
 }
 
 std::vector<std::string> names_of(const char* const* names, int count) {
@@ -132,7 +159,9 @@ RunSettings parse_run(Table& t) {
   run.rtol = positive("rtol", run.rtol);
   run.atol = positive("atol", run.atol);
   run.max_steps = t.integer_or("max_steps", run.max_steps);
-  if (run.max_steps <= 0) t.fail("max_steps", fmt::format("must be positive, got {}", run.max_steps));
+  if (run.max_steps <= 0 || run.max_steps > limits::kMaxStepsPerRun) {
+    t.fail("max_steps", fmt::format("expected 1 to {}, got {}", limits::kMaxStepsPerRun, run.max_steps));
+  }
   run.settle_threshold = positive("settle_threshold", run.settle_threshold);
   run.divergence_bound = positive("divergence_bound", run.divergence_bound);
   t.finish();
@@ -254,6 +283,7 @@ class Parser {
       for (auto& region : top.tables("region")) file_.regions.push_back(parse_region(region, file_, registry_));
     }
     check_sweep_names(top);
+    check_totals(top);
     parse_plots(top);
     if (auto robustness = top.optional_table("robustness")) parse_robustness(*robustness);
     top.finish();
@@ -262,15 +292,50 @@ class Parser {
 
  private:
   void parse_sweep(Table& t) {
+    std::size_t points = 1;
     for (const auto& name : t.keys()) {
       SweepAxis axis{name, t.numbers(name)};
       const std::set<double> distinct(axis.values.begin(), axis.values.end());
       if (axis.values.empty() || distinct.size() != axis.values.size()) {
         t.fail(name, "expected a non-empty array of distinct numbers");
       }
+      // Checked axis by axis, before sweep_points() builds them all.
+      points *= axis.values.size();
+      if (points > limits::kMaxSweepPoints) {
+        t.fail(name, fmt::format("the sweep has more than {} points", limits::kMaxSweepPoints));
+      }
       file_.sweep.push_back(std::move(axis));
     }
+    for (const auto& point : file_.sweep_points()) {
+      if (point.label().size() > limits::kMaxPointLabelLength) {
+        t.fail(fmt::format("the folder name of sweep point {} would be longer than {} characters", point.text(),
+                           limits::kMaxPointLabelLength));
+      }
+    }
     t.finish();
+  }
+
+  // What the whole file asks for, before plan_runs() and plan_regions() build it: the
+  // simulations, and the output rows of the scenarios' runs.
+  void check_totals(Table& top) const {
+    const double points = static_cast<double>(file_.sweep_points().size());
+    double runs = 0.0;
+    double rows = 0.0;
+    for (const auto& s : file_.scenarios) {
+      const double n = points * static_cast<double>(s.laws.size() * s.methods.size() * s.law_models().size());
+      runs += n;
+      rows += n * (std::floor(s.duration / file_.run.output_dt) + 1.0);
+    }
+    for (const auto& r : file_.regions) {
+      runs += static_cast<double>(r.points.size() * r.laws.size() * r.grid_size());
+    }
+    if (runs > static_cast<double>(limits::kMaxRuns)) {
+      top.fail(fmt::format("{:.0f} simulations (runs and region grid points), more than {}", runs, limits::kMaxRuns));
+    }
+    if (rows > limits::kMaxRowsTotal) {
+      top.fail(fmt::format("{:.0f} output rows in all (durations / [run] output_dt), more than {:.0f}", rows,
+                           limits::kMaxRowsTotal));
+    }
   }
 
   // Every swept parameter must exist in the plant or the law of some run, or the sweep would
@@ -350,11 +415,12 @@ class Parser {
     }
 
     s.duration = parse_duration(t, file_.run);
-    // Output rows are spaced output_dt apart; this bounds each CSV file at about 100 000 rows.
-    if (s.duration / file_.run.output_dt > 1e5) {
-      t.fail(t.has("duration") ? "duration" : "name",
-             fmt::format("duration {} / output_dt {} gives more than 100000 rows per run", s.duration,
-                         file_.run.output_dt));
+    // Output rows are spaced output_dt apart; this bounds each CSV file.
+    if (s.duration / file_.run.output_dt > limits::kMaxRowsPerRun) {
+      const std::string problem = fmt::format("duration {} / [run] output_dt {} gives more than {:.0f} rows per run",
+                                              s.duration, file_.run.output_dt, limits::kMaxRowsPerRun);
+      if (t.has("duration")) t.fail("duration", problem);
+      t.fail(problem);
     }
     if (auto d = t.optional_table("disturbance")) s.disturbance = parse_disturbance(*d, s);
     if (auto b = t.optional_table("input_bias")) s.input_bias = parse_input_bias(*b, s);
@@ -374,7 +440,7 @@ ScenarioFile parse_scenario_text(std::string_view text, const std::string& path,
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+    throw InputError(fmt::format("{}:{}:{}: {}", path, e.source().begin.line, e.source().begin.column, e.description()));
   }
   return Parser(path, registry).parse(root);
 }

@@ -1,6 +1,5 @@
 #include "lawrun/scenario_parse.hpp"
 
-#include <cctype>
 #include <cstdlib>
 
 namespace lawrun {
@@ -12,19 +11,25 @@ MethodSpec parse_method(Table& t, const std::string& key, const std::string& tex
     const std::string rate = text.substr(kSampled.size());
     char* end = nullptr;
     const double hz = std::strtod(rate.c_str(), &end);
-    if (!rate.empty() && end == rate.c_str() + rate.size() && std::isfinite(hz) && hz > 0.0) {
+    if (!rate.empty() && end == rate.c_str() + rate.size() && hz > 0.0 && hz <= limits::kMaxSampleRate) {
       return MethodSpec{lawsim::Method::kSampled, hz};
     }
   }
-  t.fail(key, fmt::format("expected \"dopri5\" or \"sampled:HZ\" with HZ > 0, got \"{}\"", text));
+  t.fail(key, fmt::format("expected \"dopri5\" or \"sampled:HZ\" with 0 < HZ <= {:g}, got \"{}\"",
+                          limits::kMaxSampleRate, text));
 }
 
 std::string parse_name(Table& t, const std::vector<std::string>& taken, const std::string& what) {
   const std::string name = t.string("name");
+  // Plain ASCII letters and digits: std::isalnum would follow the locale.
   const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
-    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
   });
-  if (!valid) t.fail("name", fmt::format("'{}' is not a folder name ([A-Za-z0-9_-]+)", name));
+  if (name.size() > limits::kMaxNameLength) {
+    t.fail("name", fmt::format("a name of {} characters; at most {}", name.size(), limits::kMaxNameLength));
+  }
+  // The name is not quoted back: it may hold anything (control characters, say).
+  if (!valid) t.fail("name", "not a folder name: expected letters, digits, '_' and '-' only ([A-Za-z0-9_-]+)");
   if (std::count(taken.begin(), taken.end(), name) > 0) {
     t.fail("name", fmt::format("{} '{}' is defined twice", what, name));
   }

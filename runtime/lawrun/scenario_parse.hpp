@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "lawrun/limits.hpp"
 #include "lawrun/scenario.hpp"
 
 namespace lawrun {
@@ -125,7 +126,7 @@ class Table {
  private:
   const toml::node& require(const std::string& key) {
     const toml::node* node = table_->get(key);
-    if (node == nullptr) fail(fmt::format("missing key '{}'", path(key)));
+    if (node == nullptr) fail_at(*table_, path(key), "missing (required)");
     seen_.insert(key);
     return *node;
   }
@@ -140,13 +141,18 @@ class Table {
     const auto value = node.is_number() ? node.value<double>() : std::nullopt;
     if (!value) fail_at(node, where, "expected a number");
     if (!std::isfinite(*value)) fail_at(node, where, fmt::format("expected a finite number, got {}", *value));
+    if (std::abs(*value) > limits::kMaxMagnitude) {
+      fail_at(node, where, fmt::format("{} is out of range: numbers are at most {:g} in magnitude", *value,
+                                       limits::kMaxMagnitude));
+    }
     return *value;
   }
 
   [[noreturn]] void fail_at(const toml::node& node, const std::string& where, const std::string& problem) const {
-    const auto line = node.source().begin.line;
-    const std::string at = line > 0 ? fmt::format("{}:{}", *file_, line) : *file_;
-    throw InputError(where.empty() ? fmt::format("{}: {}", at, problem) : fmt::format("{}: {}: {}", at, where, problem));
+    const auto& begin = node.source().begin;
+    const std::string at = begin.line > 0 ? fmt::format("{}:{}:{}", *file_, begin.line, begin.column) : *file_;
+    throw InputError(where.empty() ? fmt::format("{}: {}", at, problem)
+                                   : fmt::format("{}: key '{}': {}", at, where, problem));
   }
 
   const toml::table* table_;
@@ -158,8 +164,8 @@ class Table {
 // A method as the file spells it, "dopri5" or "sampled:HZ", at `key`.
 MethodSpec parse_method(Table& t, const std::string& key, const std::string& text);
 
-// Key "name": a folder name ([A-Za-z0-9_-]+) that is not in `taken`; `what` ("scenario") is
-// for the message.
+// Key "name": a folder name ([A-Za-z0-9_-]+, at most limits::kMaxNameLength characters) that is
+// not in `taken`; `what` ("scenario") is for the message.
 std::string parse_name(Table& t, const std::vector<std::string>& taken, const std::string& what);
 
 // Key "ic_coordinates": a plant of the registry.

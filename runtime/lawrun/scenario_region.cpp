@@ -12,9 +12,8 @@ namespace {
 
 // Each grid point is a simulation: this keeps one region of one law at one sweep point within
 // a minute or so on one core (the flat laws take ~10-20 ms per 30 s run).
-constexpr std::size_t kMaxGridSize = 10'000;
-// The picture has one panel per value of the third axis.
-constexpr int kMaxSlices = 12;
+using limits::kMaxGridSize;
+using limits::kMaxSlices;
 
 GridAxis parse_axis(Table& t, const std::string& state, const gen::PlantInfo& plant) {
   const auto states = names_of(plant.state_names, plant.num_states);

@@ -32,4 +32,20 @@ if(TARGET lawrun)
   target_compile_definitions(lawrun_cli_tests PRIVATE LAWRUN_EXE="$<TARGET_FILE:lawrun>")
   add_dependencies(lawrun_cli_tests lawrun)
   gtest_discover_tests(lawrun_cli_tests)
+
+  # The real lawrun on the bad-input corpus and on hostile strings: each case bounded in time and
+  # memory, and checked to leave the output folder as it was.
+  add_executable(lawrun_safety_tests test_lawrun_bad_input.cpp test_lawrun_hostile_strings.cpp)
+  target_link_libraries(lawrun_safety_tests PRIVATE lawrun_lib GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(lawrun_safety_tests PRIVATE
+    LAWRUN_EXE="$<TARGET_FILE:lawrun>"
+    LAWRUN_BAD_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios"
+    LAWRUN_DERIVATION="${LAWGEN_GENERATED_DIR}/report/derivation.md")
+  add_dependencies(lawrun_safety_tests lawrun)
+  # gtest_discover_tests would flatten LABELS "cli;security" into two properties: the labels are
+  # set by a file ctest includes after the discovered tests.
+  gtest_discover_tests(lawrun_safety_tests TEST_LIST lawrun_safety_test_list)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/lawrun_safety_labels.cmake
+    "set_tests_properties(\${lawrun_safety_test_list} PROPERTIES LABELS \"cli;security\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/lawrun_safety_labels.cmake)
 endif()

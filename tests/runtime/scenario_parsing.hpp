@@ -33,13 +33,14 @@ inline std::string error_of(const std::string& text) {
   return "";
 }
 
-// Expects "test.toml:<line>: ...<part>..." where <line> is that of the first `at` in `text`.
+// Expects "test.toml:<line>:<column>: ...<part>..." where <line> is that of the first `at` in
+// `text`.
 inline void expect_error(const std::string& text, const std::string& at, const std::string& part) {
   const std::string error = error_of(text);
   const auto pos = text.find(at);
   ASSERT_NE(pos, std::string::npos) << at;
   const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n');
-  const std::string prefix = "test.toml:" + std::to_string(line) + ": ";
+  const std::string prefix = "test.toml:" + std::to_string(line) + ":";
   EXPECT_EQ(error.rfind(prefix, 0), 0u) << "error: '" << error << "', expected it to start with '" << prefix << "'";
   EXPECT_NE(error.find(part), std::string::npos) << "error: '" << error << "', expected '" << part << "'";
 }

@@ -106,20 +106,20 @@ std::string fmt_fraction(double converged, double total) {
 
 TEST_F(LawrunCli, AnUnknownKeyIsRejectedWithoutOutput) {
   expect_rejected(replaced(kGoodScenario, "duration = 15.0", "duration = 15.0\nspeed = 2"),
-                  "scenarios.toml:3: run.speed: unknown key");
+                  "scenarios.toml:3:9: key 'run.speed': unknown key");
 }
 
 TEST_F(LawrunCli, AnUnknownLawIsRejectedWithoutOutput) {
   expect_rejected(replaced(kGoodScenario, "chain6.thesis_bs_derived", "chain6.thesis_bs_typo"),
-                  "scenario[0].laws: unknown law 'chain6.thesis_bs_typo'");
+                  "key 'scenario[0].laws': unknown law 'chain6.thesis_bs_typo'");
 }
 
 TEST_F(LawrunCli, AWrongInitialConditionLengthIsRejectedWithoutOutput) {
-  expect_rejected(replaced(kGoodScenario, "0.18, 0.0, 0.0, 0.0]", "0.18]"), "scenario[0].ic: expected 6 values");
+  expect_rejected(replaced(kGoodScenario, "0.18, 0.0, 0.0, 0.0]", "0.18]"), "key 'scenario[0].ic': expected 6 values");
 }
 
 TEST_F(LawrunCli, ANaNIsRejectedWithoutOutput) {
-  expect_rejected(replaced(kGoodScenario, "0.18", "nan"), "scenario[0].ic[2]: expected a finite number, got nan");
+  expect_rejected(replaced(kGoodScenario, "0.18", "nan"), "key 'scenario[0].ic[2]': expected a finite number, got nan");
 }
 
 TEST_F(LawrunCli, ADesignTheDerivationSummaryLacksIsRejectedWithoutOutput) {
@@ -134,12 +134,12 @@ TEST_F(LawrunCli, AMissingDerivationReportIsRejectedWithoutOutput) {
 
 TEST_F(LawrunCli, ABadLawScaleIsRejectedWithoutOutput) {
   expect_rejected(std::string(kGoodScenario) + "law_scale = { eps = [0.8] }\n",
-                  "scenarios.toml:17: scenario[0].law_scale.eps: unknown parameter 'eps': no law of the scenario has it");
+                  "scenarios.toml:17:21: key 'scenario[0].law_scale.eps': unknown parameter 'eps': no law of the scenario has it");
 }
 
 TEST_F(LawrunCli, ABadInputBiasIsRejectedWithoutOutput) {
   expect_rejected(std::string(kGoodScenario) + "input_bias = { input = \"u9\", value = 0.5, description = \"d\" }\n",
-                  "scenarios.toml:17: scenario[0].input_bias.input: plant 'chain6' of law 'chain6.thesis_bs_derived' has "
+                  "scenarios.toml:17:24: key 'scenario[0].input_bias.input': plant 'chain6' of law 'chain6.thesis_bs_derived' has "
                   "no input 'u9'");
 }
 
@@ -156,7 +156,7 @@ laws = ["chain6.thesis_bs_derived"]
 
 TEST_F(LawrunCli, ABadRegionIsRejectedWithoutOutput) {
   expect_rejected(std::string(kGoodScenario) + replaced(kRegion, "count = 2 }", "count = 0 }"),
-                  "scenarios.toml:22: region[0].grid.x5.count: expected 1 to 10000 values, got 0");
+                  "scenarios.toml:22:133: key 'region[0].grid.x5.count': expected 1 to 10000 values, got 0");
 }
 
 TEST_F(LawrunCli, AMissingRegionTemplateIsRejectedWithoutOutput) {

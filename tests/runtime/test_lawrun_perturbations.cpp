@@ -87,25 +87,25 @@ TEST(LawrunLawScale, ChangesTheLawsParameterVectorAndNothingElse) {
 TEST(LawrunLawScale, BadValuesAreErrorsAtTheirLineNamingTheKey) {
   const std::string key = "law_scale = ";
   expect_error(flat_text("law_scale = { zeta = [0.8] }\n"), key,
-               "scenario[0].law_scale.zeta: unknown parameter 'zeta': no law of the scenario has it");
+               "key 'scenario[0].law_scale.zeta': unknown parameter 'zeta': no law of the scenario has it");
   // k is a gain of flat_smc, not a parameter of the plant the factor would multiply.
   expect_error(flat_text("law_scale = { k = [0.8] }\n"), key,
-               "scenario[0].law_scale.k: law 'pvtol.flat_bs' has no parameter 'k' of its plant 'pvtol' to scale "
+               "key 'scenario[0].law_scale.k': law 'pvtol.flat_bs' has no parameter 'k' of its plant 'pvtol' to scale "
                "(the plant's parameters: m, J, g, eps)");
   expect_error(flat_text("law_scale = { eps = [0.8] }\n", "", R"(["pvtol.flat_bs", "chain6.thesis_bs_derived"])"), key,
                "law 'chain6.thesis_bs_derived' has no parameter 'eps' of its plant 'chain6' to scale (the plant's "
                "parameters: none)");
   expect_error(flat_text("law_scale = { eps = [0.8, -1.2] }\n"), key,
-               "scenario[0].law_scale.eps: a factor must be positive, got -1.2");
-  expect_error(flat_text("law_scale = { eps = [0.0] }\n"), key, "scenario[0].law_scale.eps: a factor must be positive, got 0");
-  expect_error(flat_text("law_scale = { eps = [nan] }\n"), key, "scenario[0].law_scale.eps[0]: expected a finite number, got nan");
-  expect_error(flat_text("law_scale = { eps = [inf] }\n"), key, "scenario[0].law_scale.eps[0]: expected a finite number, got inf");
+               "key 'scenario[0].law_scale.eps': a factor must be positive, got -1.2");
+  expect_error(flat_text("law_scale = { eps = [0.0] }\n"), key, "key 'scenario[0].law_scale.eps': a factor must be positive, got 0");
+  expect_error(flat_text("law_scale = { eps = [nan] }\n"), key, "key 'scenario[0].law_scale.eps[0]': expected a finite number, got nan");
+  expect_error(flat_text("law_scale = { eps = [inf] }\n"), key, "key 'scenario[0].law_scale.eps[0]': expected a finite number, got inf");
   expect_error(flat_text("law_scale = { eps = [1.0] }\n"), key, "factor 1 is the nominal run, which always runs");
-  expect_error(flat_text("law_scale = { eps = [0.8, 0.8] }\n"), key, "scenario[0].law_scale.eps: factor 0.8 is listed twice");
-  expect_error(flat_text("law_scale = { eps = [] }\n"), key, "scenario[0].law_scale.eps: expected a non-empty array of factors");
-  expect_error(flat_text("law_scale = { eps = \"0.8\" }\n"), key, "scenario[0].law_scale.eps: expected an array");
-  expect_error(flat_text("law_scale = {}\n"), key, "scenario[0].law_scale: expected at least one parameter");
-  expect_error(flat_text("law_scale = [0.8]\n"), key, "scenario[0].law_scale: expected a table");
+  expect_error(flat_text("law_scale = { eps = [0.8, 0.8] }\n"), key, "key 'scenario[0].law_scale.eps': factor 0.8 is listed twice");
+  expect_error(flat_text("law_scale = { eps = [] }\n"), key, "key 'scenario[0].law_scale.eps': expected a non-empty array of factors");
+  expect_error(flat_text("law_scale = { eps = \"0.8\" }\n"), key, "key 'scenario[0].law_scale.eps': expected an array");
+  expect_error(flat_text("law_scale = {}\n"), key, "key 'scenario[0].law_scale': expected at least one parameter");
+  expect_error(flat_text("law_scale = [0.8]\n"), key, "key 'scenario[0].law_scale': expected a table");
 }
 
 TEST(LawrunInputBias, IsParsedAndResolvedToTheInputsIndex) {
@@ -122,18 +122,18 @@ TEST(LawrunInputBias, IsParsedAndResolvedToTheInputsIndex) {
 TEST(LawrunInputBias, BadValuesAreErrorsAtTheirLineNamingTheKey) {
   const std::string key = "input_bias = ";
   expect_error(flat_text("input_bias = { input = \"u3\", value = 0.5, description = \"d\" }\n"), key,
-               "scenario[0].input_bias.input: plant 'pvtol' of law 'pvtol.flat_bs' has no input 'u3' (it has: u1, u2)");
+               "key 'scenario[0].input_bias.input': plant 'pvtol' of law 'pvtol.flat_bs' has no input 'u3' (it has: u1, u2)");
   expect_error(flat_text("input_bias = { input = \"u1\", value = 0.5, description = \"d\" }\n", "",
                          R"(["pvtol.flat_bs", "chain6.thesis_bs_derived"])"),
                key, "plant 'chain6' of law 'chain6.thesis_bs_derived' has no input 'u1' (it has: u2)");
   expect_error(flat_text("input_bias = { input = \"u2\", value = inf, description = \"d\" }\n"), key,
-               "scenario[0].input_bias.value: expected a finite number, got inf");
+               "key 'scenario[0].input_bias.value': expected a finite number, got inf");
   expect_error(flat_text("input_bias = { input = \"u2\", value = \"big\", description = \"d\" }\n"), key,
-               "scenario[0].input_bias.value: expected a number");
+               "key 'scenario[0].input_bias.value': expected a number");
   expect_error(flat_text("input_bias = { input = \"u2\", value = 0.5 }\n"), key,
-               "missing key 'scenario[0].input_bias.description'");
+               "key 'scenario[0].input_bias.description': missing (required)");
   expect_error(flat_text("input_bias = { input = \"u2\", value = 0.5, description = \"d\", offset = 1 }\n"), key,
-               "scenario[0].input_bias.offset: unknown key");
+               "key 'scenario[0].input_bias.offset': unknown key");
 }
 
 TEST(LawrunRobustness, ListsScenariosAndSweepPoints) {
@@ -148,15 +148,15 @@ TEST(LawrunRobustness, ListsScenariosAndSweepPoints) {
 
 TEST(LawrunRobustness, BadValuesAreErrorsAtTheirLineNamingTheKey) {
   expect_error(flat_text("", "\n[robustness]\nscenarios = [\"flot\"]\n"), "scenarios = [\"flot\"]",
-               "robustness.scenarios: no scenario is named 'flot'");
+               "key 'robustness.scenarios': no scenario is named 'flot'");
   expect_error(flat_text("", "\n[robustness]\nscenarios = [\"flat\", \"flat\"]\n"), "scenarios = [\"flat\", ",
-               "robustness.scenarios: scenario 'flat' is listed twice");
+               "key 'robustness.scenarios': scenario 'flat' is listed twice");
   expect_error(flat_text("", "\n[robustness]\nscenarios = []\n"), "scenarios = []",
-               "robustness.scenarios: expected at least one scenario");
+               "key 'robustness.scenarios': expected at least one scenario");
   expect_error(flat_text("", "\n[robustness]\nscenarios = [\"flat\"]\npoints = [{ eps = 0.7, g = 9.81 }]\n"),
-               "{ eps = 0.7", "robustness.points[0]: eps = 0.7, g = 9.81 is not a point of the sweep");
+               "{ eps = 0.7", "key 'robustness.points[0]': eps = 0.7, g = 9.81 is not a point of the sweep");
   expect_error(flat_text("", "\n[robustness]\nscenarios = [\"flat\"]\nlaws = []\n"), "laws = []",
-               "robustness.laws: unknown key");
+               "key 'robustness.laws': unknown key");
 }
 
 // A plant x' = u that records the input it receives, and a law that commands u = (1, -2).

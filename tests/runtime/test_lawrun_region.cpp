@@ -80,47 +80,47 @@ TEST(LawrunRegion, BadValuesAreErrorsAtTheirLineNamingTheKey) {
   const std::string grid = "grid = ";
   const auto with_grid = [](const std::string& g) { return region_text("", g); };
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 2 }, y = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid: expected 3 states (the picture's two axes and its slices), got 2");
+               grid, "key 'region[0].grid': expected 3 states (the picture's two axes and its slices), got 2");
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 2 }, y = { from = 0.0, to = 1.0, count = 2 }, "
                          "phi = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid.phi: plant 'pvtol' has no state 'phi' (it has: x, vx, y, vy, theta, omega)");
+               grid, "key 'region[0].grid.phi': plant 'pvtol' has no state 'phi' (it has: x, vx, y, vy, theta, omega)");
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 0 }, y = { from = 0.0, to = 1.0, count = 2 }, "
                          "theta = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid.x.count: expected 1 to 10000 values, got 0");
+               grid, "key 'region[0].grid.x.count': expected 1 to 10000 values, got 0");
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 2.5 }, y = { from = 0.0, to = 1.0, count = 2 }, "
                          "theta = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid.x.count: expected an integer");
+               grid, "key 'region[0].grid.x.count': expected an integer");
   expect_error(with_grid("grid = { x = { from = 1.0, to = -1.0, count = 3 }, y = { from = 0.0, to = 1.0, count = 2 }, "
                          "theta = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid.x.to: expected from < to, got from = 1, to = -1");
+               grid, "key 'region[0].grid.x.to': expected from < to, got from = 1, to = -1");
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 1 }, y = { from = 0.0, to = 1.0, count = 2 }, "
                          "theta = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid.x.to: a single value (count = 1) needs from = to");
+               grid, "key 'region[0].grid.x.to': a single value (count = 1) needs from = to");
   expect_error(with_grid("grid = { x = { from = nan, to = 1.0, count = 2 }, y = { from = 0.0, to = 1.0, count = 2 }, "
                          "theta = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid.x.from: expected a finite number, got nan");
+               grid, "key 'region[0].grid.x.from': expected a finite number, got nan");
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 2, step = 1 }, y = { from = 0.0, to = 1.0, "
                          "count = 2 }, theta = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid.x.step: unknown key");
+               grid, "key 'region[0].grid.x.step': unknown key");
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 2 }, y = { from = 0.0, to = 1.0, count = 2 }, "
                          "theta = { from = 0.0, to = 1.0, count = 13 } }"),
                grid, "the third state, 'theta', has 13 values; the picture draws a panel for each, at most 12");
   expect_error(with_grid("grid = { x = { from = 0.0, to = 1.0, count = 101 }, y = { from = 0.0, to = 1.0, count = 101 }, "
                          "theta = { from = 0.0, to = 1.0, count = 2 } }"),
-               grid, "region[0].grid: 20402 points; at most 10000 per law and sweep point");
-  expect_error(region_text("method = \"rk45\"\n"), "method = ", "region[0].method: expected \"dopri5\" or \"sampled:HZ\"");
-  expect_error(region_text("duration = -1.0\n"), "duration = -1", "region[0].duration: must be positive, got -1");
+               grid, "key 'region[0].grid': 20402 points; at most 10000 per law and sweep point");
+  expect_error(region_text("method = \"rk45\"\n"), "method = ", "key 'region[0].method': expected \"dopri5\" or \"sampled:HZ\"");
+  expect_error(region_text("duration = -1.0\n"), "duration = -1", "key 'region[0].duration': must be positive, got -1");
   expect_error(region_text("points = [{ eps = 0.2, g = 9.81 }]\n"), "points = ",
-               "region[0].points[0]: eps = 0.2, g = 9.81 is not a point of the sweep");
-  expect_error(region_text("colour = \"red\"\n"), "colour = ", "region[0].colour: unknown key");
+               "key 'region[0].points[0]': eps = 0.2, g = 9.81 is not a point of the sweep");
+  expect_error(region_text("colour = \"red\"\n"), "colour = ", "key 'region[0].colour': unknown key");
   std::string unknown_law = region_text();
   unknown_law.replace(unknown_law.rfind("pvtol.flat_bs"), 13, "pvtol.flat_bx");
-  expect_error(unknown_law, "laws = [\"pvtol.flat_bx\"]", "region[0].laws: unknown law 'pvtol.flat_bx'");
+  expect_error(unknown_law, "laws = [\"pvtol.flat_bx\"]", "key 'region[0].laws': unknown law 'pvtol.flat_bx'");
   std::string short_ic = region_text();
   short_ic.replace(short_ic.find("ic = [0.0, 0.0, 0.0, 0.1, 0.0, 0.0]"), 35, "ic = [0.0, 0.1]");
-  expect_error(short_ic, "ic = [0.0, 0.1]", "region[0].ic: expected 6 values");
+  expect_error(short_ic, "ic = [0.0, 0.1]", "key 'region[0].ic': expected 6 values");
   const std::string twice = region_text() + region_text().substr(region_text().find("[[region]]"));
-  EXPECT_NE(error_of(twice).find("region[1].name: region 'roa' is defined twice"), std::string::npos) << error_of(twice);
+  EXPECT_NE(error_of(twice).find("key 'region[1].name': region 'roa' is defined twice"), std::string::npos) << error_of(twice);
 }
 
 TEST(LawrunRegion, ATinyGridGivesTheExpectedVerdicts) {

@@ -117,8 +117,8 @@ TEST(LawrunScenario, AnAbsentOptionalLawIsSkippedAndNoted) {
 }
 
 TEST(LawrunScenario, AnUnknownKeyIsAnErrorAtItsLine) {
-  EXPECT_EQ(error_of("[run]\nduration = 1.0\nbogus = 2\n" + scenario_text()), "test.toml:3: run.bogus: unknown key");
-  EXPECT_NE(error_of(scenario_text("colour = \"red\"\n")).find("scenario[0].colour: unknown key"), std::string::npos);
+  EXPECT_EQ(error_of("[run]\nduration = 1.0\nbogus = 2\n" + scenario_text()), "test.toml:3:9: key 'run.bogus': unknown key");
+  EXPECT_NE(error_of(scenario_text("colour = \"red\"\n")).find("key 'scenario[0].colour': unknown key"), std::string::npos);
 }
 
 TEST(LawrunScenario, AnUnknownLawIsAnErrorListingTheKnownOnes) {
@@ -126,7 +126,7 @@ TEST(LawrunScenario, AnUnknownLawIsAnErrorListingTheKnownOnes) {
   text.replace(text.find("chain6.thesis_bs_derived"), 24, "chain6.thesis_bs_typo");
   const std::string error = error_of(text);
   EXPECT_NE(error.find("test.toml:"), std::string::npos) << error;
-  EXPECT_NE(error.find("scenario[0].laws: unknown law 'chain6.thesis_bs_typo' (known: "), std::string::npos) << error;
+  EXPECT_NE(error.find("key 'scenario[0].laws': unknown law 'chain6.thesis_bs_typo' (known: "), std::string::npos) << error;
   EXPECT_NE(error.find("chain6.thesis_bs_derived"), std::string::npos) << error;
 }
 
@@ -134,7 +134,7 @@ TEST(LawrunScenario, AnInitialConditionOfTheWrongLengthIsAnError) {
   std::string text = scenario_text();
   text.replace(text.find("[0.0, 0.0, 0.18, 0.0, 0.0, 0.0]"), 31, "[0.0, 0.0, 0.18, 0.0, 0.0]");
   const std::string error = error_of(text);
-  EXPECT_NE(error.find("scenario[0].ic: expected 6 values (the states of plant 'chain6': x1, x2, x3, x4, x5, x6), "
+  EXPECT_NE(error.find("key 'scenario[0].ic': expected 6 values (the states of plant 'chain6': x1, x2, x3, x4, x5, x6), "
                        "got 5"),
             std::string::npos)
       << error;
@@ -143,9 +143,9 @@ TEST(LawrunScenario, AnInitialConditionOfTheWrongLengthIsAnError) {
 TEST(LawrunScenario, NonFiniteNumbersAreErrors) {
   std::string text = scenario_text();
   text.replace(text.find("0.18"), 4, "nan");
-  EXPECT_NE(error_of(text).find("scenario[0].ic[2]: expected a finite number, got nan"), std::string::npos)
+  EXPECT_NE(error_of(text).find("key 'scenario[0].ic[2]': expected a finite number, got nan"), std::string::npos)
       << error_of(text);
-  EXPECT_NE(error_of("[run]\nduration = inf\n" + scenario_text()).find("run.duration: expected a finite number"),
+  EXPECT_NE(error_of("[run]\nduration = inf\n" + scenario_text()).find("key 'run.duration': expected a finite number"),
             std::string::npos);
 }
 
@@ -155,19 +155,19 @@ TEST(LawrunScenario, OtherInconsistenciesAreErrorsNamingTheirKey) {
     EXPECT_NE(error.find(part), std::string::npos) << "error: '" << error << "', expected '" << part << "'";
   };
   expect_error("[run\n" + scenario_text(), "test.toml:1:");
-  expect_error(scenario_text("", "[sweep]\nzeta = [1.0]\n"), "sweep.zeta: no plant or law of the scenarios has a parameter 'zeta'");
-  expect_error(scenario_text("methods = [\"rk45\"]\n"), "scenario[0].methods: expected \"dopri5\" or \"sampled:HZ\"");
+  expect_error(scenario_text("", "[sweep]\nzeta = [1.0]\n"), "key 'sweep.zeta': no plant or law of the scenarios has a parameter 'zeta'");
+  expect_error(scenario_text("methods = [\"rk45\"]\n"), "key 'scenario[0].methods': expected \"dopri5\" or \"sampled:HZ\"");
   expect_error(scenario_text("methods = [\"sampled:0\"]\n"), "scenario[0].methods");
-  expect_error(scenario_text("plot_method = \"sampled:100\"\n"), "scenario[0].plot_method: must be one of");
+  expect_error(scenario_text("plot_method = \"sampled:100\"\n"), "key 'scenario[0].plot_method': must be one of");
   expect_error(scenario_text("disturbance = { state = \"omega\", amplitude = 0.1, frequency = 1.0, description = \"d\" }\n"),
-               "scenario[0].disturbance.state: plant 'chain6' of law 'chain6.thesis_bs_derived' has no state 'omega'");
+               "key 'scenario[0].disturbance.state': plant 'chain6' of law 'chain6.thesis_bs_derived' has no state 'omega'");
   expect_error(scenario_text("", "[sweep]\neps = [0.1]\n[plots]\npoints = [{ eps = 0.2 }]\n"),
-               "plots.points[0]: eps = 0.2 is not a point of the sweep");
+               "key 'plots.points[0]': eps = 0.2 is not a point of the sweep");
   expect_error(scenario_text("duration = 2000.0\n"), "gives more than 100000 rows per run");
-  expect_error(scenario_text() + scenario_text().substr(scenario_text().find("[[scenario]]")), "scenario[1].name: scenario 'bs' is defined twice");
+  expect_error(scenario_text() + scenario_text().substr(scenario_text().find("[[scenario]]")), "key 'scenario[1].name': scenario 'bs' is defined twice");
   std::string wrong_ic_plant = scenario_text();
   wrong_ic_plant.replace(wrong_ic_plant.find("ic_coordinates = \"chain6\""), 25, "ic_coordinates = \"quad\"");
-  expect_error(wrong_ic_plant, "scenario[0].ic_coordinates: unknown plant 'quad'");
+  expect_error(wrong_ic_plant, "key 'scenario[0].ic_coordinates': unknown plant 'quad'");
 }
 
 TEST(LawrunScenario, TheShippedScenarioFileParsesAndPlans) {
