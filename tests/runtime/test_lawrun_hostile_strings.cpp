@@ -141,8 +141,8 @@ scenarios = ["bs", "bs_bias"]
   const testproc::Result r = testproc::run({LAWRUN_EXE, (dir_ / "scenarios.toml").string(), "--out", out.string(),
                                             "--derivation", (dir_ / "derivation.md").string(), "--jobs", "1"},
                                            dir_);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(canary_under(dir_)) << "a scenario string ran a command";
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* png : {"bs_nominal_states.png", "bs_nominal_inputs.png", "bs_bias_nominal_states.png",
                           "region_roa_nominal_chain6.thesis_bs_derived.png"}) {
     EXPECT_GT(fs::file_size(out / "plots" / png), 1000u) << png;
