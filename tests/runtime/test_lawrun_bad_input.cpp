@@ -198,3 +198,65 @@ TEST_F(LawrunBadInput, CommandLineErrorsAreOneLineAndStatus2) {
 }
 
 }  // namespace
+
+// The output folder is switched in whole: a good run replaces the old output entirely, and a run
+// killed half-way leaves the old output exactly as it was.
+class LawrunOutputFolder : public LawrunBadInput {
+ protected:
+  // The corpus' smallest good file with `extra` appended.
+  fs::path good_scenario(const std::string& extra = "") {
+    std::string text = read_file(kCorpus / "unknown_key.toml");
+    text.erase(text.find("colour = \"red\"\n"), std::string("colour = \"red\"\n").size());
+    const fs::path path = dir_ / "good.toml";
+    write_file(path, text + extra);
+    return path;
+  }
+  // Everything in the test's folder but the output folder.
+  std::vector<std::string> beside_out() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      if (entry.path() != out()) names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+};
+
+TEST_F(LawrunOutputFolder, AGoodRunReplacesTheOldOutputWhole) {
+  const fs::path scenario = good_scenario();
+  const testproc::Result r = run({scenario.string(), "--out", out().string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out() / "runs" / "old")) << "the old output is gone, not mixed in";
+  EXPECT_TRUE(fs::exists(out() / ".lawrun-output"));
+  EXPECT_TRUE(fs::exists(out() / "runs" / "bs" / "nominal" / "chain6.thesis_bs_derived__dopri5.csv"));
+  EXPECT_NE(read_file(out() / "report.md").find("`bs`"), std::string::npos);
+  EXPECT_EQ(beside_out(), std::vector<std::string>{"good.toml"}) << "no staging folder is left behind";
+  // Again, into the folder it wrote.
+  const testproc::Result again = run({scenario.string(), "--out", out().string()});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(beside_out(), std::vector<std::string>{"good.toml"});
+}
+
+TEST_F(LawrunOutputFolder, ARunKilledHalfWayLeavesTheOldOutput) {
+  // 20 x 20 x 12 starts of 20 s on one thread: many seconds, killed after one.
+  const fs::path scenario = good_scenario(R"(
+[[region]]
+name = "roa"
+title = "a large grid"
+ic_coordinates = "chain6"
+duration = 20.0
+grid = { x1 = { from = -1.0, to = 1.0, count = 20 }, x3 = { from = -1.0, to = 1.0, count = 20 }, x5 = { from = 0.0, to = 1.0, count = 12 } }
+laws = ["chain6.thesis_bs_derived"]
+)");
+  const std::string before = snapshot(out());
+  const testproc::Result r = testproc::run({"/usr/bin/timeout", "--signal=KILL", "1", LAWRUN_EXE, scenario.string(),
+                                            "--out", out().string(), "--derivation", LAWRUN_DERIVATION, "--jobs", "1",
+                                            "--no-plots"},
+                                           dir_);
+  ASSERT_EQ(r.exit_code, 137) << "expected lawrun to be killed while running; " << r.err;
+  EXPECT_EQ(snapshot(out()), before);
+  // What the kill leaves: at most the hidden staging folder beside the output.
+  for (const auto& name : beside_out()) {
+    EXPECT_TRUE(name == "good.toml" || name.rfind(".out.lawrun-", 0) == 0) << name;
+  }
+}
