@@ -15,6 +15,7 @@ packages=(
   libbenchmark-dev             # benchmarks
   gnuplot-nox                  # plots of the default job
   clang                        # object-code tests: the generated laws compiled by clang too
+  libclang-rt-14-dev           # libFuzzer and the sanitizer runtimes for clang (fuzz targets)
 )
 
 missing=()
