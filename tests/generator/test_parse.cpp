@@ -48,6 +48,86 @@ TEST(ParseExpression, SyntaxErrorIsReported) {
   EXPECT_THROW(parse_expression("   ", s, {}), SpecError);
 }
 
+// The message of the SpecError `text` raises, or a failure when it parses.
+std::string parse_error(const std::string& text) {
+  Scope s;
+  s.declare("x");
+  s.declare("y");
+  try {
+    parse_expression(text, s, Location{"spec.toml", "k", 3, 1});
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "'" << text.substr(0, 80) << "' parsed";
+  return "";
+}
+
+TEST(ParseExpression, WrongArityNamesFunctionAndCount) {
+  EXPECT_NE(parse_error("cos()").find("function 'cos' takes 1 argument, got 0"), std::string::npos);
+  EXPECT_NE(parse_error("x + sqrt()").find("function 'sqrt' takes 1 argument, got 0"), std::string::npos);
+  EXPECT_NE(parse_error("sign()").find("'sign' takes 1 argument"), std::string::npos);
+  EXPECT_NE(parse_error("sat()").find("'sat' takes 1 argument"), std::string::npos);
+  EXPECT_NE(parse_error("atan2()").find("function 'atan2' takes 2 arguments, got 0"), std::string::npos);
+  EXPECT_NE(parse_error("atan2(x)").find("takes 2 arguments, got 1"), std::string::npos);
+  EXPECT_NE(parse_error("sin(x, y)").find("takes 1 argument, got 2"), std::string::npos);
+  EXPECT_NE(parse_error("zeta(x)").find("unknown function 'zeta'"), std::string::npos);
+  EXPECT_NE(parse_error("x(y)").find("'x' is not a function"), std::string::npos);
+  EXPECT_NE(parse_error("sin + x").find("'sin' is a function"), std::string::npos);
+}
+
+TEST(ParseExpression, NestingAndLengthAreBounded) {
+  // 8000 parentheses overflowed the stack of a recursive parser.
+  const std::string deep = std::string(8000, '(') + "x" + std::string(8000, ')');
+  EXPECT_NE(parse_error(deep).find("nested more than 256 levels deep"), std::string::npos);
+  EXPECT_NE(parse_error(std::string(100000, '-') + "x").find("too long"), std::string::npos);
+  Scope s;
+  s.declare("x");
+  const std::string ok = std::string(200, '(') + "x" + std::string(200, ')');
+  EXPECT_TRUE((parse_expression(ok, s, {}) - s.lookup("x")).is_zero());
+  std::string long_sum = "x";
+  while (long_sum.size() < 99000) long_sum += "+x";
+  EXPECT_TRUE((parse_expression(long_sum, s, {}) - 49501 * s.lookup("x")).is_zero());  // 1 + 49500 terms
+  const std::string msg = parse_error(std::string(200000, 'x'));
+  EXPECT_LT(msg.size(), 400u) << "the message repeats the whole input";
+}
+
+TEST(ParseExpression, HugeLiteralsAndPowersAreRejectedAtOnce) {
+  EXPECT_NE(parse_error("1e999999999").find("number '1e999999999' has an exponent beyond +-400"), std::string::npos);
+  EXPECT_NE(parse_error("1.5e-999999999999999999").find("exponent beyond"), std::string::npos);
+  EXPECT_NE(parse_error("1.55e-9223372036854775807").find("exponent beyond"), std::string::npos);
+  EXPECT_NE(parse_error("1.55e-92233720368547758079999").find("exponent beyond"), std::string::npos);
+  EXPECT_NE(parse_error(std::string(101, '7')).find("more than 100 digits"), std::string::npos);
+  EXPECT_NE(parse_error("2^(10^10)").find("exponent 10000000000 is too large"), std::string::npos);
+  EXPECT_NE(parse_error("x^1001").find("too large"), std::string::npos);
+  EXPECT_NE(parse_error("pow(x, 5000)").find("too large"), std::string::npos);
+  EXPECT_NE(parse_error("(10^400)^100").find("more than about"), std::string::npos);
+  EXPECT_NE(parse_error("x^y").find("exponent must be a constant number"), std::string::npos);
+  EXPECT_NE(parse_error("x^2^3").find("ambiguous"), std::string::npos);
+  Scope s;
+  const GiNaC::realsymbol x = s.declare("x");
+  EXPECT_TRUE((parse_expression("1e400 * 1e-400", s, {}) - 1).is_zero());
+  EXPECT_TRUE((parse_expression("x^-2*x^(1/2)", s, {}) - GiNaC::pow(x, GiNaC::numeric(-3, 2))).is_zero());
+  EXPECT_TRUE((parse_expression("2^1000", s, {}) - GiNaC::pow(GiNaC::numeric(2), 1000)).is_zero());
+}
+
+TEST(ParseExpression, ListsAndComplexNumbersAreNotExpressions) {
+  EXPECT_NE(parse_error("{y}").find("lists and matrices are not part of the expression language"), std::string::npos);
+  EXPECT_NE(parse_error("x + [1]").find("lists and matrices"), std::string::npos);
+  EXPECT_NE(parse_error("sqrt(-1)").find("is not real"), std::string::npos);
+  EXPECT_NE(parse_error("1/0").find("cannot evaluate"), std::string::npos);
+  EXPECT_NE(parse_error("x \x01").find("byte 0x01"), std::string::npos);
+}
+
+TEST(ParseExpression, OperatorsBindAsInMathematics) {
+  Scope s;
+  const GiNaC::realsymbol x = s.declare("x"), y = s.declare("y");
+  EXPECT_TRUE((parse_expression("-x^2 + y", s, {}) - (-x * x + y)).is_zero());
+  EXPECT_TRUE((parse_expression("x*-y + 1", s, {}) - (-x * y + 1)).is_zero());
+  EXPECT_TRUE((parse_expression("x - y - 1", s, {}) - (x - y - 1)).is_zero());
+  EXPECT_TRUE((parse_expression("x/y/2*x", s, {}) - x * x / (2 * y)).is_zero());
+  EXPECT_TRUE((parse_expression("atan2(y, x) - pow(x, 3)", s, {}) - (GiNaC::atan2(y, x) - GiNaC::pow(x, 3))).is_zero());
+}
+
 TEST(ParseExpression, SignAndSatAreKnownAndOdd) {
   Scope s;
   const GiNaC::realsymbol x = s.declare("x");
