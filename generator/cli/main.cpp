@@ -1,13 +1,19 @@
 // lawgen: derive control laws from a plant spec and its recipes, check them, emit C++.
 //
-//   lawgen generate [SPEC] [--out DIR] [--set name=value]... [--templates DIR]
-//   lawgen check    [SPEC] [--set name=value]...
+//   lawgen generate [SPEC] [--out DIR] [--set name=value]... [--templates DIR] [--allow-read DIR]...
+//   lawgen check    [SPEC] [--set name=value]... [--allow-read DIR]...
 //
-// Bad input is reported as "file:line:col: key '...': problem" with exit code 2 and nothing
-// written; a failed identity of the generator's own algebra exits with 3.
+// Exit codes (kExitCodes below, printed by --help): 0 ok, 1 a derived law fails a check, 2 bad
+// input (nothing derived or written), 3 the generator's own algebra failed, 4 internal error.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
+
+#include <unistd.h>
 
 #include "emit/codegen.hpp"
 #include "report/derivation_report.hpp"
@@ -26,20 +32,70 @@
 
 namespace {
 
+namespace fs = std::filesystem;
+
+constexpr int kExitCheckFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitDerivationFailed = 3;
+constexpr int kExitInternal = 4;
+
+const char* const kFooter =
+    "Exit codes:\n"
+    "  0  success\n"
+    "  1  check: a law lawgen derived fails a decided check (its linearized closed loop is not\n"
+    "     Hurwitz) on a model its design can realize; designs resting on an unrealizable step\n"
+    "     (printed 'assumes' or 'not realizable') and the thesis' printed laws are findings, not\n"
+    "     failures\n"
+    "  2  bad input: a spec, recipe or command-line error; nothing derived, nothing written\n"
+    "  3  the generator's own algebra failed an identity (internal derivation failure)\n"
+    "  4  internal error\n"
+    "Files read: SPEC, and recipes and included files inside SPEC's folder (symlinks resolved) or a\n"
+    "folder given with --allow-read; only regular files of at most 4 MiB.";
+
 struct Options {
   std::string spec = LAWGEN_DEFAULT_SPEC;
   std::string out = "generated";
   std::string templates = LAWGEN_DEFAULT_TEMPLATES;
   std::vector<std::string> set;
+  std::vector<std::string> allow_read;
 };
 
 void add_common(CLI::App* cmd, Options& o) {
   cmd->add_option("spec", o.spec, "plant spec file (TOML)")->capture_default_str();
-  cmd->add_option("--set", o.set, "override a parameter's default: name=value (repeatable)");
+  cmd->add_option("--set", o.set, "override a parameter's default: name=value, a decimal number (repeatable)");
+  cmd->add_option("--allow-read", o.allow_read,
+                  "also read recipes and included files from this folder (repeatable); by default only "
+                  "SPEC's folder is read");
+  cmd->set_version_flag("--version", LAWGEN_VERSION);
+}
+
+std::unique_ptr<lawgen::Project> load(const Options& o) {
+  return lawgen::load_project(o.spec, lawgen::Overrides::parse(o.set), o.allow_read);
+}
+
+// Why the output could not be written into `out`, or "": the nearest existing folder on the way
+// must take a new entry (probed with a temporary folder, removed at once). Checked before the
+// derivation, so that a bad --out is bad input rather than a failure after the work is done.
+std::string output_folder_problem(const fs::path& out) {
+  std::error_code ec;
+  fs::path existing = fs::absolute(out, ec);
+  while (!fs::exists(fs::symlink_status(existing, ec)) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    return existing == fs::absolute(out, ec) ? "is a file, not a folder"
+                                             : "cannot be created: '" + existing.string() + "' is a file, not a folder";
+  std::string probe = (existing / ".lawgen-probe-XXXXXX").string();
+  if (::mkdtemp(probe.data()) == nullptr)
+    return "cannot be written: creating an entry in '" + existing.string() + "' fails (" + std::strerror(errno) + ")";
+  fs::remove(probe, ec);
+  return "";
 }
 
 int run_generate(const Options& o) {
-  auto project = lawgen::load_project(o.spec, lawgen::Overrides::parse(o.set));
+  if (const std::string problem = output_folder_problem(o.out); !problem.empty())
+    throw lawgen::SpecError(lawgen::Location{"--out", "", 0, 0}, "'" + o.out + "' " + problem);
+  if (std::error_code ec; !fs::is_directory(o.templates, ec))
+    throw lawgen::SpecError(lawgen::Location{"--templates", "", 0, 0}, "'" + o.templates + "' is not a folder");
+  auto project = load(o);
   const lawgen::emit::TemplateSet templates(o.templates);
   const lawgen::emit::OutputSet files = lawgen::emit::generate_code(*project, templates, {LAWGEN_VERSION});
   const int changed = files.write(o.out, "# Files written by lawgen " LAWGEN_VERSION " from " + project->label + "\n");
@@ -48,21 +104,37 @@ int run_generate(const Options& o) {
   return 0;
 }
 
+// A design that rests on a step its plant cannot realize (an assumed equation, a claim found not
+// realizable) is expected to fail on that plant: the failure is a finding about the design.
+bool rests_on_unrealizable(const lawgen::DesignRecord& d) {
+  if (!d.assumptions.empty()) return true;
+  for (const auto& c : d.claims)
+    if (c.verdict == lawgen::Verdict::NotRealizable) return true;
+  return false;
+}
+
 int run_check(const Options& o) {
-  auto project = lawgen::load_project(o.spec, lawgen::Overrides::parse(o.set));
+  auto project = load(o);
   for (const auto& law : project->laws) std::cout << "law " << law.qualified_name() << ": " << law.title << "\n";
   std::cout << "\n";
   for (const auto& v : lawgen::report::design_verdicts(*project)) std::cout << v << "\n";
+  int failed = 0;
   for (const auto& d : project->designs) {
     std::cout << "\n" << (d.section.empty() ? "" : "§" + d.section + " ") << d.title << " (" << d.source << ")\n";
     for (const auto& a : d.assumptions) std::cout << "  assumes (not realizable): " << a << "\n";
     for (const auto& c : d.claims)
       std::cout << "  (" << c.eq << ") " << lawgen::verdict_name(c.verdict) << ": " << c.what
                 << (c.verdict == lawgen::Verdict::Agrees ? "" : "\n      " + c.note) << "\n";
-    for (const auto& lc : d.law_checks)
-      std::cout << "  " << lc.law << " law on " << lc.model << ": " << (lc.holds ? "ok" : "FAILS") << ": " << lc.detail << "\n";
+    const bool finding = rests_on_unrealizable(d);
+    for (const auto& lc : d.law_checks) {
+      const bool fails = lc.decided && !lc.holds && lc.law == "derived" && !finding;
+      failed += fails;
+      const char* result = !lc.decided ? "undecided" : lc.holds ? "ok" : fails ? "FAILS" : "fails (a finding)";
+      std::cout << "  " << lc.law << " law on " << lc.model << ": " << result << ": " << lc.detail << "\n";
+    }
   }
-  return 0;
+  if (failed > 0) std::cout << "\nlawgen: " << failed << " derived law check(s) FAIL\n";
+  return failed > 0 ? kExitCheckFailed : 0;
 }
 
 }  // namespace
@@ -70,6 +142,7 @@ int run_check(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"lawgen " LAWGEN_VERSION ": derives nonlinear control laws symbolically, checks every step, and "
                "emits branch-free C++."};
+  app.footer(kFooter);  // before the subcommands, which inherit it
   app.set_version_flag("--version", LAWGEN_VERSION);
   app.require_subcommand(1);
   Options o;
@@ -79,19 +152,25 @@ int main(int argc, char** argv) {
   gen->add_option("--templates", o.templates, "templates folder")->capture_default_str();
   CLI::App* check = app.add_subcommand("check", "derive and verify the laws of SPEC, print what was checked");
   add_common(check, o);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "lawgen: error: " << e.what() << " (see lawgen --help)\n";
+    return kExitBadInput;
+  }
 
   try {
     if (gen->parsed()) return run_generate(o);
     return run_check(o);
   } catch (const lawgen::SpecError& e) {
     std::cerr << "lawgen: error: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   } catch (const lawgen::DerivationError& e) {
     std::cerr << "lawgen: derivation failed: " << e.what() << "\n";
-    return 3;
+    return kExitDerivationFailed;
   } catch (const std::exception& e) {
     std::cerr << "lawgen: internal error: " << e.what() << "\n";
-    return 4;
+    return kExitInternal;
   }
 }

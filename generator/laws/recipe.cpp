@@ -1,5 +1,6 @@
 #include "laws/recipe.hpp"
 
+#include <filesystem>
 #include <set>
 
 #include "check/definiteness.hpp"
@@ -223,6 +224,7 @@ void load_recipe(Project& project, const std::string& path, const std::string& l
   }
 
   StepContext ctx{project, d, scope, overrides};
+  ctx.include_chain.push_back(std::filesystem::weakly_canonical(path).string());
   // [ctrl_init]: initial values of controller states, expressions of the parameters' defaults
   // (the extended thrust starts at the hover value g, away from its singular value 0).
   std::vector<std::pair<std::string, SourcedText>> ctrl_init;

@@ -1,5 +1,6 @@
 #include "laws/recipe_steps.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -19,15 +20,22 @@ ex step_expression(StepContext& c, const SourcedText& text) {
 void run_step(StepContext& c, TomlTable& t) {
   if (t.has("kind") && t.table_node_is_string("kind") && t.string("kind") == "include") {
     // The steps of another file, in place: the thesis repeats its reduction of §3.2 in §3.3.
-    const std::string file = t.string("file");
-    const std::string path = (std::filesystem::path(t.file()).parent_path() / file).string();
-    if (!std::filesystem::is_regular_file(path)) throw SpecError(t.where("file"), "included file '" + path + "' does not exist");
+    const std::string path = c.project.reads.admit(t.file(), t.string("file"), t.where("file"), "included file");
     t.finish();
+    // A file that includes itself, directly or through others, would recurse without end.
+    const std::string identity = std::filesystem::weakly_canonical(path).string();
+    if (std::find(c.include_chain.begin(), c.include_chain.end(), identity) != c.include_chain.end()) {
+      std::string chain;
+      for (const auto& f : c.include_chain) chain += source_label(c.project.spec_path, f) + " -> ";
+      throw SpecError(t.where("file"), "include cycle: " + chain + source_label(c.project.spec_path, path));
+    }
     c.included.push_back(path);
+    c.include_chain.push_back(identity);
     toml::table doc = TomlTable::parse_file(path);
     TomlTable root(doc, path, "");
     for (auto& step : root.tables("step")) run_step(c, step);
     root.finish();
+    c.include_chain.pop_back();
     return;
   }
   StepRecord r;

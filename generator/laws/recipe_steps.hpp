@@ -43,6 +43,7 @@ struct StepContext {
   Scope& scope;  // the recipe's: steps declare their symbols here
   Overrides& overrides;
   std::vector<std::string> included = {};  // files read by include steps
+  std::vector<std::string> include_chain = {};  // the recipe and the includes being read, resolved
   std::map<std::string, std::string> latex = {};  // the recipe's [latex]: spellings of its symbols
 };
 

@@ -56,7 +56,12 @@ std::vector<ex> gain_list(StepContext& c, TomlTable& t, const std::string& key) 
   for (const auto& g : t.strings(key)) {
     Location w = t.where(key);
     w.key += "[" + std::to_string(i++) + "]";
-    out.push_back(step_expression(c, {g, w}));
+    const ex gain = step_expression(c, {g, w});
+    // A gain is a constant of the law: a state or input in it breaks the designs' identities.
+    for (const auto& [name, sym] : symbols_in(gain))
+      if (!c.d.param_values.count(sym))
+        throw SpecError(w, "gain '" + g + "' must depend on parameters only ('" + name + "' is not a parameter)");
+    out.push_back(gain);
   }
   return out;
 }

@@ -1,11 +1,40 @@
 #include "spec/overrides.hpp"
 
 #include <cmath>
+#include <cctype>
 #include <cstdlib>
 
 #include "spec/errors.hpp"
 
 namespace lawgen {
+
+namespace {
+
+// [+-] digits [. digits] [e [+-] digits], with a digit before or after the point. strtod alone
+// would also take "0x1p-3", "inf", "nan" and leading blanks.
+bool is_plain_decimal(const std::string& s) {
+  size_t i = 0;
+  const auto digits = [&] {
+    const size_t start = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i > start;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  bool mantissa = digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    mantissa = digits() || mantissa;
+  }
+  if (!mantissa) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == s.size();
+}
+
+}  // namespace
 
 Overrides Overrides::parse(const std::vector<std::string>& items) {
   Overrides o;
@@ -14,9 +43,9 @@ Overrides Overrides::parse(const std::vector<std::string>& items) {
     const Location where{"--set", item.substr(0, eq), 0, 0};
     if (eq == std::string::npos || eq == 0) throw SpecError(where, "expected name=value, got '" + item + "'");
     const std::string value = item.substr(eq + 1);
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0') throw SpecError(where, "'" + value + "' is not a number");
+    if (!is_plain_decimal(value))
+      throw SpecError(where, "'" + value + "' is not a number (a decimal such as 0.25 or 1e-3)");
+    const double v = std::strtod(value.c_str(), nullptr);
     if (!std::isfinite(v)) throw SpecError(where, "value must be finite (got '" + value + "')");
     o.values_[item.substr(0, eq)] = v;
   }

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "laws/recipe.hpp"
 #include "spec/plant_spec.hpp"
@@ -17,16 +15,47 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string fingerprint_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecError(Location{path, "", 0, 0}, "cannot open file");
-  std::ostringstream os;
-  os << in.rdbuf();
   Fnv1a h;
-  h.field(os.str());
+  h.field(read_input_file(path, Location{path, "", 0, 0}, "file"));
   return h.hex();
 }
 
+// `path` made absolute with every symlink of its existing part resolved.
+fs::path resolved(const fs::path& path) { return fs::weakly_canonical(fs::absolute(path)); }
+
+bool is_inside(const fs::path& folder, const fs::path& path) {
+  return std::mismatch(folder.begin(), folder.end(), path.begin(), path.end()).first == folder.end();
+}
+
 }  // namespace
+
+ReadScope::ReadScope(const std::string& spec_path, const std::vector<std::string>& allowed) {
+  roots_.push_back(resolved(fs::absolute(spec_path).parent_path()));
+  for (const auto& dir : allowed) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw SpecError(Location{"--allow-read", dir, 0, 0}, "not a folder");
+    roots_.push_back(resolved(dir));
+  }
+}
+
+std::string ReadScope::admit(const std::string& from_file, const std::string& name, const Location& where,
+                             const std::string& what) const {
+  const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : fs::path(from_file).parent_path() / name;
+  const std::string subject = what + " '" + path.string() + "'";
+  fs::path real;
+  try {
+    real = resolved(path);
+  } catch (const fs::filesystem_error& e) {
+    throw SpecError(where, subject + " cannot be resolved (" + e.code().message() + ")");
+  }
+  if (std::none_of(roots_.begin(), roots_.end(), [&](const fs::path& root) { return is_inside(root, real); }))
+    throw SpecError(where, subject + " leaves the project folder " + roots_.front().string() +
+                               (real != fs::absolute(path).lexically_normal() ? " (it is " + real.string() + ")" : std::string()) +
+                               "; lawgen reads only inside it and folders given with --allow-read DIR");
+  const std::string reason = unreadable_reason(path.string());
+  if (!reason.empty()) throw SpecError(where, subject + " " + reason);
+  return path.string();
+}
 
 std::string source_label(const std::string& spec_path, const std::string& path) {
   const fs::path folder = fs::absolute(spec_path).lexically_normal().parent_path();
@@ -57,9 +86,11 @@ void register_source(Project& project, const std::string& path) {
   project.sources.push_back({path, label, fingerprint_file(path)});
 }
 
-std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides) {
+std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides,
+                                      const std::vector<std::string>& allow_read) {
   auto project = std::make_unique<Project>();
   project->spec_path = spec_path;
+  project->reads = ReadScope(spec_path, allow_read);
   project->label = source_label(spec_path, spec_path);
   project->sources.push_back({spec_path, project->label, fingerprint_file(spec_path)});
 
@@ -78,10 +109,8 @@ std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides ov
   }
   root.finish();
 
-  const fs::path folder = fs::path(spec_path).parent_path();
   for (const auto& r : recipes) {
-    const std::string path = (folder / r).string();
-    if (!fs::is_regular_file(path)) throw SpecError(recipes_where, "recipe file '" + path + "' does not exist");
+    const std::string path = project->reads.admit(spec_path, r, recipes_where, "recipe file");
     const std::string label = source_label(spec_path, path);
     register_source(*project, path);
     load_recipe(*project, path, label, overrides);

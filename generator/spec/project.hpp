@@ -8,10 +8,12 @@
 //   [lagrangian]   kinetic, potential, [lagrangian.forces] one generalized force per coordinate
 //     or [dynamics]  states = [...], [dynamics.rhs] one equation per state (then no velocities)
 //   [latex]        optional spellings, name = "\\theta"
-//   [laws]         recipes = ["recipes/....toml", ...], relative to the spec file
+//   [laws]         recipes = ["recipes/....toml", ...], relative to the spec file and inside its
+//                  folder (or a folder allowed with --allow-read)
 #pragma once
 
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -31,11 +33,31 @@ struct SourceFile {
   std::string fingerprint;  // fnv1a64 of the content
 };
 
+// The folders lawgen reads from: the project folder (the one holding the spec) and those the user
+// names with --allow-read. A recipe or included file must resolve inside one of them, symlinks
+// followed, so that a spec cannot make lawgen read (and print parts of) any file of the machine.
+class ReadScope {
+ public:
+  ReadScope() = default;
+  // `allowed` folders must exist; a SpecError ("--allow-read") otherwise.
+  ReadScope(const std::string& spec_path, const std::vector<std::string>& allowed);
+
+  // The path of the file `name` written in `from_file` (relative to that file's folder, or
+  // absolute); a SpecError at `where`, naming it as `what` ("recipe file"), when it leaves the
+  // allowed folders or is not a file lawgen reads (unreadable_reason).
+  std::string admit(const std::string& from_file, const std::string& name, const Location& where,
+                    const std::string& what) const;
+
+ private:
+  std::vector<std::filesystem::path> roots_;  // canonical
+};
+
 struct Project {
   std::string spec_path;    // as opened
   std::string label;        // of the spec file
   std::string fingerprint;  // of the spec and every recipe, in order
   std::vector<SourceFile> sources;
+  ReadScope reads;
 
   std::deque<Scope> scopes;  // root scope first; stable addresses (children point to parents)
   std::deque<Plant> plants;  // the spec's plant first
@@ -50,8 +72,10 @@ struct Project {
 };
 
 // Loads and derives everything; throws SpecError for bad input, DerivationError when an identity
-// the generator relies on fails.
-std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides);
+// the generator relies on fails. Recipes and includes are read from the spec's folder and from
+// `allow_read` only.
+std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides,
+                                      const std::vector<std::string>& allow_read = {});
 
 // Adds a file a recipe read (an included step list) to the project's sources, once.
 void register_source(Project& project, const std::string& path);

@@ -1,8 +1,14 @@
 #include "spec/toml_table.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace lawgen {
 
@@ -33,16 +39,59 @@ std::string type_name(const toml::node& n) {
 TomlTable::TomlTable(const toml::table& table, std::string file, std::string path)
     : table_(&table), file_(std::move(file)), path_(std::move(path)) {}
 
+std::string unreadable_reason(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    return errno == ENOENT ? "does not exist" : std::string("cannot be read (") + std::strerror(errno) + ")";
+  if (S_ISDIR(st.st_mode)) return "is a directory, not a file";
+  if (!S_ISREG(st.st_mode)) return "is not a regular file (a device, FIFO or socket)";
+  if (static_cast<std::uintmax_t>(st.st_size) > kMaxInputFileBytes)
+    return "is " + std::to_string(st.st_size) + " bytes, more than the " + std::to_string(kMaxInputFileBytes >> 20) +
+           " MiB lawgen reads";
+  return "";
+}
+
+std::string read_input_file(const std::string& path, const Location& where, const std::string& subject) {
+  const std::string reason = unreadable_reason(path);
+  if (!reason.empty()) throw SpecError(where, subject + " " + reason);
+  // O_NONBLOCK: should the file have been replaced by a FIFO since, opening it does not wait.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw SpecError(where, subject + " cannot be read (" + std::strerror(errno) + ")");
+  struct stat st {};
+  std::string content;
+  std::string problem;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    problem = "is not a regular file (a device, FIFO or socket)";
+  } else {
+    char buf[65536];
+    for (;;) {
+      const ssize_t n = ::read(fd, buf, sizeof buf);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        problem = std::string("cannot be read (") + std::strerror(errno) + ")";
+        break;
+      }
+      if (n == 0) break;
+      content.append(buf, static_cast<size_t>(n));
+      if (content.size() > kMaxInputFileBytes) {  // it grew since stat()
+        problem = "is more than the " + std::to_string(kMaxInputFileBytes >> 20) + " MiB lawgen reads";
+        break;
+      }
+    }
+  }
+  ::close(fd);
+  if (!problem.empty()) throw SpecError(where, subject + " " + problem);
+  return content;
+}
+
 toml::table TomlTable::parse_file(const std::string& file) {
+  const std::string content = read_input_file(file, Location{file, "", 0, 0}, "file");
   try {
-    return toml::parse_file(file);
+    return toml::parse(content, file);
   } catch (const toml::parse_error& err) {
     const auto& src = err.source();
-    std::string what(err.description());
-    if (what.find("File could not be opened") != std::string::npos)
-      throw SpecError(Location{file, "", 0, 0}, "cannot open file");
     throw SpecError(Location{file, "", static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)},
-                    "malformed TOML: " + what);
+                    "malformed TOML: " + std::string(err.description()));
   }
 }
 

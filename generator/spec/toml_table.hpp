@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -13,6 +14,18 @@
 #include "spec/errors.hpp"
 
 namespace lawgen {
+
+// The largest file lawgen reads as a spec, recipe or included step list.
+constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{4} << 20;
+
+// Why `path` is not a file lawgen reads, or "" when it is one: it does not exist, is a directory,
+// is not a regular file (a device, FIFO or socket: reading one could block or never end), or is
+// larger than kMaxInputFileBytes. Looks at the file's status only, never opens it.
+std::string unreadable_reason(const std::string& path);
+
+// The content of the file at `path`, checked as unreadable_reason() says and read without blocking;
+// a SpecError at `where` otherwise, its message `subject` followed by the reason.
+std::string read_input_file(const std::string& path, const Location& where, const std::string& subject);
 
 // A string from a spec together with where it came from, for later error messages.
 struct SourcedText {
@@ -24,7 +37,8 @@ class TomlTable {
  public:
   TomlTable(const toml::table& table, std::string file, std::string path);
 
-  // Parses a whole file; malformed TOML is a SpecError at the parser's line and column.
+  // Reads (read_input_file) and parses a whole file; malformed TOML, including bytes that are
+  // not UTF-8, is a SpecError at the parser's line and column.
   static toml::table parse_file(const std::string& file);
 
   bool has(const std::string& key) const;

@@ -141,12 +141,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"singular_mass", kSpecs + "/singular_mass.toml", "singular_mass.toml:", "lagrangian.kinetic", "singular"},
         BadInput{"missing_recipe", kSpecs + "/missing_recipe.toml", "missing_recipe.toml:", "laws.recipes", "does not exist"},
         BadInput{"nan_parameter", kSpecs + "/nan_parameter.toml", "nan_parameter.toml:", "parameters.k", "finite"},
-        BadInput{"missing_spec", kSpecs + "/no_such_file.toml", "no_such_file.toml", "", "cannot open"},
+        BadInput{"missing_spec", kSpecs + "/no_such_file.toml", "no_such_file.toml", "", "file does not exist"},
         BadInput{"set_eps_zero", kSpec + " --set eps=0", "--set", "eps", "must be nonzero"},
         BadInput{"set_negative_mass", kSpec + " --set m=-1", "--set", "m", "must be positive"},
         BadInput{"set_zero_gain", kSpec + " --set c3=0", "--set", "c3", "must be positive"},
         BadInput{"set_unknown_parameter", kSpec + " --set epsilon=0.2", "--set", "epsilon", "no parameter of that name"},
-        BadInput{"set_nan", kSpec + " --set eps=nan", "--set", "eps", "finite"},
+        BadInput{"set_nan", kSpec + " --set eps=nan", "--set", "eps", "is not a number"},
         BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
