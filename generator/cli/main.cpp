@@ -156,7 +156,12 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "lawgen: error: " << e.what() << " (see lawgen --help)\n";
+    // CLI11 calls a misspelt command only "A subcommand is required".
+    const std::string first = argc > 1 ? argv[1] : "";
+    const bool unknown_command = !first.empty() && first[0] != '-' && first != "generate" && first != "check";
+    std::cerr << "lawgen: error: "
+              << (unknown_command ? "unknown command '" + first + "' (expected generate or check)" : std::string(e.what()))
+              << " (see lawgen --help)\n";
     return kExitBadInput;
   }
 

@@ -42,3 +42,15 @@ endfunction()
 
 lawgen_generated_project_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
 lawgen_generated_project_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
+
+# The bad-input corpus (bad_inputs/cases.txt) on the real lawgen binary, each case under a timeout
+# and a memory cap.
+add_executable(bad_input_tests test_bad_inputs.cpp)
+target_link_libraries(bad_input_tests PRIVATE GTest::gtest_main lawgen_warnings)
+target_compile_definitions(bad_input_tests PRIVATE
+  LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
+  LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  LAWGEN_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
+  LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
+add_dependencies(bad_input_tests lawgen)
+gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS "cli;security;quick")
