@@ -150,6 +150,54 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
+TEST(Cli, CheckOfTheShippedSpecExitsZeroWithItsFindings) {
+  // The thesis' designs rest on steps the aircraft cannot realize: their laws failing on it are
+  // findings (exit 0). The super-twisting law has no linearization: undecided, not a failure.
+  const Result r = run("check " + kSpec);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("derived law on pvtol: fails (a finding)"), std::string::npos);
+  EXPECT_NE(r.output.find("derived law on pvtol: undecided: not differentiable"), std::string::npos);
+  EXPECT_NE(r.output.find("derived law on pvtol: ok"), std::string::npos);
+  EXPECT_EQ(r.output.find("FAILS"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpDocumentsExitCodesAndVersionIsEverywhere) {
+  for (const std::string args : {"--help", "generate --help", "check --help"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_NE(r.output.find("Exit codes:"), std::string::npos) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("2  bad input"), std::string::npos) << args;
+    EXPECT_NE(r.output.find("--allow-read"), std::string::npos) << args;
+  }
+  for (const std::string args : {"--version", "generate --version", "check --version"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_EQ(r.output.find("error"), std::string::npos) << args << ": " << r.output;
+  }
+}
+
+TEST(Cli, AllowReadAdmitsAFolderOutsideTheProject) {
+  const fs::path project = fresh_dir("allow_project"), shared = fresh_dir("allow_shared");
+  {
+    std::ifstream base(LAWGEN_TEST_SPECS_DIR "/base.toml");
+    std::ofstream spec(project / "plant.toml");
+    spec << base.rdbuf() << "\n[laws]\nrecipes = [\"" << (shared / "r.toml").string() << "\"]\n";
+    std::ofstream(shared / "r.toml") << "[law]\nname = \"a\"\n\n[model]\nplant = \"mass\"\n\n[[step]]\nkind = \"include\"\n"
+                                        "file = \"steps.toml\"\n";
+    std::ofstream(shared / "steps.toml") << "[[step]]\nkind = \"backstepping\"\nname = \"bs\"\nchain = [\"q\", \"v\"]\n"
+                                            "input = \"u\"\ngains = [\"1\", \"1\"]\n";
+  }
+  const std::string spec = (project / "plant.toml").string();
+  const Result confined = run("check " + spec);
+  EXPECT_EQ(confined.code, 2) << confined.output;
+  EXPECT_NE(confined.output.find("leaves the project folder"), std::string::npos) << confined.output;
+  const Result allowed = run("check " + spec + " --allow-read " + shared.string());
+  EXPECT_EQ(allowed.code, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("derived law on mass: ok"), std::string::npos) << allowed.output;
+  fs::remove_all(project);
+  fs::remove_all(shared);
+}
+
 TEST(Cli, SetChangesDefaultsInGeneratedCode) {
   const fs::path out = fresh_dir("set");
   ASSERT_EQ(run("generate " + kSpec + " --set eps=0.3 --set c2=2.5 --out " + out.string()).code, 0);
