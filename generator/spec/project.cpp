@@ -40,6 +40,8 @@ ReadScope::ReadScope(const std::string& spec_path, const std::vector<std::string
 
 std::string ReadScope::admit(const std::string& from_file, const std::string& name, const Location& where,
                              const std::string& what) const {
+  // The system calls would read a name only up to a NUL byte, and check a path other than the one shown.
+  if (name.find('\0') != std::string::npos) throw SpecError(where, what + " name contains a NUL byte");
   const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : fs::path(from_file).parent_path() / name;
   const std::string subject = what + " '" + path.string() + "'";
   fs::path real;

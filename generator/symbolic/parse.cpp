@@ -234,8 +234,11 @@ class ExpressionReader {
   GiNaC::ex product() {
     GiNaC::exvector factors{signed_power()};
     for (skip_space(); pos_ < text_.size() && (text_[pos_] == '*' || text_[pos_] == '/'); skip_space()) {
+      const size_t at = pos_;
       const bool divide = text_[pos_++] == '/';
       const GiNaC::ex f = signed_power();
+      // Checked here: GiNaC's pow() leaks the power it allocated when its evaluation throws.
+      if (divide && f.is_zero()) fail(at, "division by zero");
       factors.push_back(divide ? GiNaC::pow(f, -1) : f);
     }
     return factors.size() == 1 ? factors.front() : GiNaC::ex(GiNaC::mul(factors));
@@ -275,6 +278,7 @@ class ExpressionReader {
                    std::to_string(kMaxPowerExponent) + " in magnitude)");
     if (GiNaC::is_a<GiNaC::numeric>(base)) {
       const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(base);
+      if (b.is_zero() && p.is_negative()) fail(at, "division by zero");  // see product()
       if (b.is_rational()) {
         const long bits = static_cast<long>(b.numer().int_length() + b.denom().int_length());
         if (bits * GiNaC::abs(p.numer()).to_long() > kMaxNumberBits * p.denom().to_long())

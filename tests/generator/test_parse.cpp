@@ -114,7 +114,10 @@ TEST(ParseExpression, ListsAndComplexNumbersAreNotExpressions) {
   EXPECT_NE(parse_error("{y}").find("lists and matrices are not part of the expression language"), std::string::npos);
   EXPECT_NE(parse_error("x + [1]").find("lists and matrices"), std::string::npos);
   EXPECT_NE(parse_error("sqrt(-1)").find("is not real"), std::string::npos);
-  EXPECT_NE(parse_error("1/0").find("cannot evaluate"), std::string::npos);
+  EXPECT_NE(parse_error("1/0").find("division by zero"), std::string::npos);
+  EXPECT_NE(parse_error("x/(x - x)").find("division by zero"), std::string::npos);
+  EXPECT_NE(parse_error("0^(-2)").find("division by zero"), std::string::npos);
+  EXPECT_NE(parse_error("log(0)").find("cannot evaluate"), std::string::npos);
   EXPECT_NE(parse_error("x \x01").find("byte 0x01"), std::string::npos);
 }
 
