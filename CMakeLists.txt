@@ -11,12 +11,22 @@ endif()
 
 option(LAWGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LAWGEN_BUILD_TESTS "Build the test suite" ON)
+option(LAWGEN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 # Project-wide warnings; generated code is compiled stricter still in tests/.
 add_library(lawgen_warnings INTERFACE)
 target_compile_options(lawgen_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(LAWGEN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(LAWGEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LAWGEN_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  # Coverage for libFuzzer in everything the targets call; the targets themselves link the fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +55,10 @@ add_custom_target(regenerate
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "Regenerating generated/ from examples/"
   VERBATIM)
+
+if(LAWGEN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(LAWGEN_BUILD_TESTS)
   enable_testing()

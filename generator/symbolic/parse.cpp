@@ -278,7 +278,9 @@ class ExpressionReader {
                    std::to_string(kMaxPowerExponent) + " in magnitude)");
     if (GiNaC::is_a<GiNaC::numeric>(base)) {
       const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(base);
-      if (b.is_zero() && p.is_negative()) fail(at, "division by zero");  // see product()
+      // Checked here, as in product(): GiNaC's pow() would throw and leak.
+      if (b.is_zero() && p.is_negative()) fail(at, "division by zero");
+      if (b.is_zero() && p.is_zero()) fail(at, "0^0 is undefined");
       if (b.is_rational()) {
         const long bits = static_cast<long>(b.numer().int_length() + b.denom().int_length());
         if (bits * GiNaC::abs(p.numer()).to_long() > kMaxNumberBits * p.denom().to_long())

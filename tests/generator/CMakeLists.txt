@@ -53,4 +53,8 @@ target_compile_definitions(bad_input_tests PRIVATE
   LAWGEN_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(bad_input_tests lawgen)
-gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS "cli;security;quick")
+gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+# PROPERTIES above cannot carry a list: the labels are set once ctest has read the discovered tests.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_input_labels.cmake
+  "set_tests_properties(\${bad_input_tests_TESTS} PROPERTIES LABELS \"cli;security;quick\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/bad_input_labels.cmake)

@@ -117,6 +117,7 @@ TEST(ParseExpression, ListsAndComplexNumbersAreNotExpressions) {
   EXPECT_NE(parse_error("1/0").find("division by zero"), std::string::npos);
   EXPECT_NE(parse_error("x/(x - x)").find("division by zero"), std::string::npos);
   EXPECT_NE(parse_error("0^(-2)").find("division by zero"), std::string::npos);
+  EXPECT_NE(parse_error("(0^-00)").find("0^0 is undefined"), std::string::npos);  // found by fuzz_parse
   EXPECT_NE(parse_error("log(0)").find("cannot evaluate"), std::string::npos);
   EXPECT_NE(parse_error("x \x01").find("byte 0x01"), std::string::npos);
 }
