@@ -77,6 +77,7 @@ std::unique_ptr<lawgen::Project> load(const Options& o) {
 // must take a new entry (probed with a temporary folder, removed at once). Checked before the
 // derivation, so that a bad --out is bad input rather than a failure after the work is done.
 std::string output_folder_problem(const fs::path& out) {
+  if (out.empty()) return "is empty: name a folder";
   std::error_code ec;
   fs::path existing = fs::absolute(out, ec);
   while (!fs::exists(fs::symlink_status(existing, ec)) && existing.has_relative_path()) existing = existing.parent_path();

@@ -90,6 +90,7 @@ void register_source(Project& project, const std::string& path) {
 
 std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides overrides,
                                       const std::vector<std::string>& allow_read) {
+  if (spec_path.empty()) throw SpecError(Location{}, "the spec file name is empty");
   auto project = std::make_unique<Project>();
   project->spec_path = spec_path;
   project->reads = ReadScope(spec_path, allow_read);

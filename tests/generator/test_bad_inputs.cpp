@@ -134,7 +134,7 @@ TEST_P(BadInputCorpus, FailsCleanlyInTimeAndChangesNothing) {
   command = substitute(command, "{out}", out.string());
   std::vector<std::string> args{LAWGEN_BINARY};
   std::istringstream words(command);
-  for (std::string w; words >> w;) args.push_back(w);
+  for (std::string w; words >> w;) args.push_back(w == "\"\"" ? "" : w);  // "" is an empty argument
 
   const testproc::LimitedResult run = testproc::run_limited(args, scratch, {});
   const testproc::Result& r = run.result;
