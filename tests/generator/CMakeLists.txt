@@ -124,3 +124,19 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/security_test_labels.cmake
   "set_tests_properties(\${security_quick_tests} PROPERTIES LABELS \"quick;cli;security\")\n"
   "set_tests_properties(\${security_slow_tests} PROPERTIES LABELS \"cli;security;slow\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/security_test_labels.cmake)
+
+# The bad-input corpus (bad_inputs/cases.txt) on the real lawgen binary, each case under a timeout
+# and a memory cap.
+add_executable(bad_input_tests test_bad_inputs.cpp)
+target_link_libraries(bad_input_tests PRIVATE GTest::gtest_main lawgen_warnings)
+target_compile_definitions(bad_input_tests PRIVATE
+  LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
+  LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  LAWGEN_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
+  LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
+add_dependencies(bad_input_tests lawgen)
+gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+# PROPERTIES above cannot carry a list: the labels are set once ctest has read the discovered tests.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_input_labels.cmake
+  "set_tests_properties(\${bad_input_tests_TESTS} PROPERTIES LABELS \"cli;security;quick\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/bad_input_labels.cmake)

@@ -141,14 +141,62 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"singular_mass", kSpecs + "/singular_mass.toml", "singular_mass.toml:", "lagrangian.kinetic", "singular"},
         BadInput{"missing_recipe", kSpecs + "/missing_recipe.toml", "missing_recipe.toml:", "laws.recipes", "does not exist"},
         BadInput{"nan_parameter", kSpecs + "/nan_parameter.toml", "nan_parameter.toml:", "parameters.k", "finite"},
-        BadInput{"missing_spec", kSpecs + "/no_such_file.toml", "no_such_file.toml", "", "cannot open"},
+        BadInput{"missing_spec", kSpecs + "/no_such_file.toml", "no_such_file.toml", "", "file does not exist"},
         BadInput{"set_eps_zero", kSpec + " --set eps=0", "--set", "eps", "must be nonzero"},
         BadInput{"set_negative_mass", kSpec + " --set m=-1", "--set", "m", "must be positive"},
         BadInput{"set_zero_gain", kSpec + " --set c3=0", "--set", "c3", "must be positive"},
         BadInput{"set_unknown_parameter", kSpec + " --set epsilon=0.2", "--set", "epsilon", "no parameter of that name"},
-        BadInput{"set_nan", kSpec + " --set eps=nan", "--set", "eps", "finite"},
+        BadInput{"set_nan", kSpec + " --set eps=nan", "--set", "eps", "is not a number"},
         BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
+
+TEST(Cli, CheckOfTheShippedSpecExitsZeroWithItsFindings) {
+  // The thesis' designs rest on steps the aircraft cannot realize: their laws failing on it are
+  // findings (exit 0). The super-twisting law has no linearization: undecided, not a failure.
+  const Result r = run("check " + kSpec);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("derived law on pvtol: fails (a finding)"), std::string::npos);
+  EXPECT_NE(r.output.find("derived law on pvtol: undecided: not differentiable"), std::string::npos);
+  EXPECT_NE(r.output.find("derived law on pvtol: ok"), std::string::npos);
+  EXPECT_EQ(r.output.find("FAILS"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpDocumentsExitCodesAndVersionIsEverywhere) {
+  for (const std::string args : {"--help", "generate --help", "check --help"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_NE(r.output.find("Exit codes:"), std::string::npos) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("2  bad input"), std::string::npos) << args;
+    EXPECT_NE(r.output.find("--allow-read"), std::string::npos) << args;
+  }
+  for (const std::string args : {"--version", "generate --version", "check --version"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 0) << args;
+    EXPECT_EQ(r.output.find("error"), std::string::npos) << args << ": " << r.output;
+  }
+}
+
+TEST(Cli, AllowReadAdmitsAFolderOutsideTheProject) {
+  const fs::path project = fresh_dir("allow_project"), shared = fresh_dir("allow_shared");
+  {
+    std::ifstream base(LAWGEN_TEST_SPECS_DIR "/base.toml");
+    std::ofstream spec(project / "plant.toml");
+    spec << base.rdbuf() << "\n[laws]\nrecipes = [\"" << (shared / "r.toml").string() << "\"]\n";
+    std::ofstream(shared / "r.toml") << "[law]\nname = \"a\"\n\n[model]\nplant = \"mass\"\n\n[[step]]\nkind = \"include\"\n"
+                                        "file = \"steps.toml\"\n";
+    std::ofstream(shared / "steps.toml") << "[[step]]\nkind = \"backstepping\"\nname = \"bs\"\nchain = [\"q\", \"v\"]\n"
+                                            "input = \"u\"\ngains = [\"1\", \"1\"]\n";
+  }
+  const std::string spec = (project / "plant.toml").string();
+  const Result confined = run("check " + spec);
+  EXPECT_EQ(confined.code, 2) << confined.output;
+  EXPECT_NE(confined.output.find("leaves the project folder"), std::string::npos) << confined.output;
+  const Result allowed = run("check " + spec + " --allow-read " + shared.string());
+  EXPECT_EQ(allowed.code, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("derived law on mass: ok"), std::string::npos) << allowed.output;
+  fs::remove_all(project);
+  fs::remove_all(shared);
+}
 
 TEST(Cli, SetChangesDefaultsInGeneratedCode) {
   const fs::path out = fresh_dir("set");
