@@ -7,6 +7,7 @@
 // input (nothing derived or written), 3 the generator's own algebra failed, 4 internal error.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -128,10 +129,17 @@ int run_check(const Options& o) {
                 << (c.verdict == lawgen::Verdict::Agrees ? "" : "\n      " + c.note) << "\n";
     const bool finding = rests_on_unrealizable(d);
     for (const auto& lc : d.law_checks) {
-      const bool fails = lc.decided && !lc.holds && lc.law == "derived" && !finding;
+      // At the defaults and at every point of the declared parameter range.
+      auto fails_at = [&](const lawgen::LawCheck& at) {
+        return at.decided && !at.holds && lc.law == "derived" && !finding;
+      };
+      const bool fails = fails_at(lc) || std::any_of(lc.range.begin(), lc.range.end(), fails_at);
       failed += fails;
       const char* result = !lc.decided ? "undecided" : lc.holds ? "ok" : fails ? "FAILS" : "fails (a finding)";
-      std::cout << "  " << lc.law << " law on " << lc.model << ": " << result << ": " << lc.detail << "\n";
+      std::cout << "  " << lc.law << " law on " << lc.model << (lc.at.empty() ? "" : " at " + lc.at) << ": " << result
+                << ": " << lc.detail << "\n";
+      for (const auto& p : lc.range)
+        std::cout << "    at " << p.at << ": " << p.verdict << (fails_at(p) ? " (FAILS)" : "") << "\n";
     }
   }
   if (failed > 0) std::cout << "\nlawgen: " << failed << " derived law check(s) FAIL\n";
