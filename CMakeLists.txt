@@ -57,6 +57,7 @@ add_custom_target(regenerate
   VERBATIM)
 
 if(LAWGEN_FUZZ)
+  enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
 

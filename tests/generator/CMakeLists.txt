@@ -20,7 +20,7 @@ target_compile_definitions(generator_tests PRIVATE
   LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(generator_tests lawgen)
-gtest_discover_tests(generator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+lawgen_discover_tests(generator_tests LABELS symbolic)
 
 # Per generated project (its folder and its spec): every generated function against GiNaC, and
 # the headers compiling stand-alone under the strictest warnings, for float and double.
@@ -29,7 +29,7 @@ function(lawgen_generated_project_tests name folder spec)
   target_link_libraries(generated_numeric_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
   target_include_directories(generated_numeric_${name} PRIVATE ${folder})
   target_compile_definitions(generated_numeric_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
-  gtest_discover_tests(generated_numeric_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  lawgen_discover_tests(generated_numeric_${name} PREFIX "${name}." LABELS numeric)
   foreach(scalar float double)
     add_test(NAME generated_headers_compile_strict_${name}_${scalar}
       COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
@@ -37,6 +37,7 @@ function(lawgen_generated_project_tests name folder spec)
               -Wold-style-cast -Wuseless-cast -Wcast-qual -Wundef -Werror
               -DLAWGEN_TEST_SCALAR=${scalar} -I${folder}
               ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
+    set_tests_properties(generated_headers_compile_strict_${name}_${scalar} PROPERTIES LABELS "codegen;quick")
   endforeach()
 endfunction()
 
@@ -64,7 +65,7 @@ function(lawgen_object_code_tests name folder)
       add_test(NAME ${test}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/object_code/check_branch_free.sh
                 ${cxx} ${folder} ${scalar} ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
-      set_tests_properties(${test} PROPERTIES LABELS "symbolic;quick" SKIP_RETURN_CODE 77 TIMEOUT 300)
+      set_tests_properties(${test} PROPERTIES LABELS "symbolic;codegen" SKIP_RETURN_CODE 77 TIMEOUT 300)
     endforeach()
   endforeach()
 endfunction()
@@ -79,8 +80,7 @@ function(lawgen_fp_exception_tests name folder spec)
   target_link_libraries(generated_fp_exceptions_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
   target_include_directories(generated_fp_exceptions_${name} PRIVATE ${folder})
   target_compile_definitions(generated_fp_exceptions_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
-  gtest_discover_tests(generated_fp_exceptions_${name} TEST_PREFIX "${name}."
-    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "numeric;quick" TIMEOUT 600)
+  lawgen_discover_tests(generated_fp_exceptions_${name} PREFIX "${name}." LABELS numeric quick)
 endfunction()
 lawgen_fp_exception_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
 lawgen_fp_exception_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
@@ -98,7 +98,7 @@ function(lawgen_determinism_test name spec folder labels)
 endfunction()
 lawgen_determinism_test(pvtol ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml ${LAWGEN_GENERATED_DIR} "symbolic;slow")
 lawgen_determinism_test(quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml ${LAWGEN_GENERATED_DIR}/quadrotor
-                        "symbolic;quick")
+                        "symbolic;slow")
 
 # Security: spec text escaped per target context, and the output folder written all-or-nothing
 # and only inside --out; both against the shipped lawgen. The SIGKILL and concurrency tests run
@@ -114,16 +114,8 @@ target_compile_definitions(security_tests PRIVATE
   LAWGEN_INSTANTIATE_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(security_tests lawgen)
-# gtest_discover_tests flattens a list in PROPERTIES (LABELS "a;b" becomes LABELS a, b = ...):
-# the labels are set by a file ctest includes after the discovered tests.
-gtest_discover_tests(security_tests TEST_FILTER "-OutputSetSlow.*" TEST_LIST security_quick_tests
-  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-gtest_discover_tests(security_tests TEST_FILTER "OutputSetSlow.*" TEST_LIST security_slow_tests
-  DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/security_test_labels.cmake
-  "set_tests_properties(\${security_quick_tests} PROPERTIES LABELS \"quick;cli;security\")\n"
-  "set_tests_properties(\${security_slow_tests} PROPERTIES LABELS \"cli;security;slow\")\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/security_test_labels.cmake)
+lawgen_discover_tests(security_tests FILTER "-OutputSetSlow.*" LABELS quick cli security)
+lawgen_discover_tests(security_tests FILTER "OutputSetSlow.*" LABELS cli security slow TIMEOUT 900)
 
 # The bad-input corpus (bad_inputs/cases.txt) on the real lawgen binary, each case under a timeout
 # and a memory cap.
@@ -135,8 +127,4 @@ target_compile_definitions(bad_input_tests PRIVATE
   LAWGEN_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(bad_input_tests lawgen)
-gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
-# PROPERTIES above cannot carry a list: the labels are set once ctest has read the discovered tests.
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_input_labels.cmake
-  "set_tests_properties(\${bad_input_tests_TESTS} PROPERTIES LABELS \"cli;security;quick\")\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/bad_input_labels.cmake)
+lawgen_discover_tests(bad_input_tests LABELS cli security quick TIMEOUT 60)

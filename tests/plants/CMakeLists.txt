@@ -4,7 +4,7 @@ function(lawgen_plant_test name source generated_folder)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE lawsim_core GTest::gtest_main lawgen_warnings)
   target_include_directories(${name} PRIVATE ${generated_folder} ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  lawgen_discover_tests(${name} LABELS plants numeric slow TIMEOUT 900)
 endfunction()
 
 lawgen_plant_test(pvtol_flat_tests test_pvtol_flat.cpp ${LAWGEN_GENERATED_DIR})

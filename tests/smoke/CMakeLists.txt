@@ -14,10 +14,5 @@ if(TARGET lawsim AND TARGET lawrun)
     LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}"
     LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}")
   add_dependencies(smoke_tests lawgen lawsim lawrun)
-  # gtest_discover_tests would flatten LABELS "cli;quick" into two properties: the labels are set
-  # by a file ctest includes after the discovered tests.
-  gtest_discover_tests(smoke_tests TEST_LIST smoke_test_list)
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/smoke_labels.cmake
-    "set_tests_properties(\${smoke_test_list} PROPERTIES LABELS \"cli;quick\")\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/smoke_labels.cmake)
+  lawgen_discover_tests(smoke_tests LABELS cli quick)
 endif()
