@@ -220,7 +220,7 @@ const Law& find_law(const Project& proj, const std::string& name) {
 TEST(GeneratedFpExceptions, Laws) {
   auto proj = project();
   Domain d(11);
-  for (int k = 0; k < lawgen_generated::kNumLaws; ++k) {
+  for (size_t k = 0; k < lawgen_generated::kLaws.size(); ++k) {
     const auto& info = *lawgen_generated::kLaws[k];
     const LawF32& f32 = kLawsF32[k];
     const Law& law = find_law(*proj, info.name);
@@ -278,7 +278,7 @@ TEST(GeneratedFpExceptions, Laws) {
 TEST(GeneratedFpExceptions, Plants) {
   auto proj = project();
   Domain d(12);
-  for (int k = 0; k < lawgen_generated::kNumPlants; ++k) {
+  for (size_t k = 0; k < lawgen_generated::kPlants.size(); ++k) {
     const auto& info = *lawgen_generated::kPlants[k];
     const PlantF32& f32 = kPlantsF32[k];
     const Plant* plant = proj->find_plant(info.name);
@@ -309,7 +309,7 @@ TEST(GeneratedFpExceptions, Plants) {
 TEST(GeneratedFpExceptions, DesignMaps) {
   auto proj = project();
   Domain d(13);
-  for (int k = 0; k < lawgen_generated::kNumDesignMaps; ++k) {
+  for (size_t k = 0; k < lawgen_generated::kDesignMaps.size(); ++k) {
     const auto& info = *lawgen_generated::kDesignMaps[k];
     const Law& law = find_law(*proj, info.law->name);
     ASSERT_NE(law.true_plant, nullptr) << info.law->name;
