@@ -136,8 +136,8 @@ int run_check(const Options& o) {
       const bool fails = fails_at(lc) || std::any_of(lc.range.begin(), lc.range.end(), fails_at);
       failed += fails;
       const char* result = !lc.decided ? "undecided" : lc.holds ? "ok" : fails ? "FAILS" : "fails (a finding)";
-      std::cout << "  " << lc.law << " law on " << lc.model << (lc.at.empty() ? "" : " at " + lc.at) << ": " << result
-                << ": " << lc.detail << "\n";
+      std::cout << "  " << lc.law << " law on " << lc.model << ": " << result << ": " << lc.detail
+                << (lc.at.empty() ? "" : " [at " + lc.at + "]") << "\n";
       for (const auto& p : lc.range)
         std::cout << "    at " << p.at << ": " << p.verdict << (fails_at(p) ? " (FAILS)" : "") << "\n";
     }

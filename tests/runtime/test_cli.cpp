@@ -105,7 +105,7 @@ TEST_F(LawsimCli, HelpDocumentsOptionsAndTheParameterConvention) {
   for (const char* word : {"--law", "--ic", "--ctrl-ic", "--set", "--t-end", "--method", "--csv", "--json", "--repeat",
                            "--list-laws", "--h", "--rtol", "--atol", "--output-dt", "plant.NAME=VALUE",
                            "law.NAME=VALUE", "followed by the law's own", "sampled:HZ", "Exit status", "--version",
-                           "declares", "positive", "nonzero", "step_size_too_small", "step_limit", "3 it ended early",
+                           "declares", "positive", "nonzero", "step_size_too_small", "step_limit", "1 it ended early",
                            "100000 rows"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }

@@ -238,14 +238,16 @@ TEST_F(LawrunOutputFolder, AGoodRunReplacesTheOldOutputWhole) {
 }
 
 TEST_F(LawrunOutputFolder, ARunKilledHalfWayLeavesTheOldOutput) {
-  // 20 x 20 x 12 starts of 20 s on one thread: many seconds, killed after one.
+  // 20 x 20 x 12 starts near the origin (none ends early), each 60 s sampled at 1 kHz, on one
+  // thread: minutes of work (dopri5 runs that roll over end within a second), killed after one.
   const fs::path scenario = good_scenario(R"(
 [[region]]
 name = "roa"
 title = "a large grid"
 ic_coordinates = "chain6"
-duration = 20.0
-grid = { x1 = { from = -1.0, to = 1.0, count = 20 }, x3 = { from = -1.0, to = 1.0, count = 20 }, x5 = { from = 0.0, to = 1.0, count = 12 } }
+duration = 60.0
+method = "sampled:1000"
+grid = { x1 = { from = -0.1, to = 0.1, count = 20 }, x3 = { from = -0.1, to = 0.1, count = 20 }, x5 = { from = 0.0, to = 0.1, count = 12 } }
 laws = ["chain6.thesis_bs_derived"]
 )");
   const std::string before = snapshot(out());
