@@ -216,8 +216,10 @@ TEST(OutputSetSlow, SigkillDuringGenerationLeavesTheOldOrTheNewFolder) {
   std::mt19937 rng(20261217);
   int current = variants.which(out), killed_in_write_phase = 0, killed = 0, outcomes[2] = {0, 0};
   ASSERT_EQ(current, 0);
-  const int tries = 30;
-  for (int t = 0; t < tries; ++t) {
+  // Kills until 15 have landed in the write phase (a loaded machine misses more), at most 100.
+  const int wanted = 15, max_tries = 100;
+  int tries = 0;
+  for (int t = 0; t < max_tries && killed_in_write_phase < wanted; ++t, ++tries) {
     const int target = 1 - current;
     WriteWatch watch(variants.dir, out);
     const pid_t pid = spawn_lawgen("generate " + kPvtol + " --out " + out.string() + variants.args[target]);
@@ -254,7 +256,7 @@ TEST(OutputSetSlow, SigkillDuringGenerationLeavesTheOldOrTheNewFolder) {
   }
   std::printf("%d tries, %d killed (%d in the write phase); left the old folder %d times, the new one %d times\n", tries,
               killed, killed_in_write_phase, outcomes[0], outcomes[1]);
-  EXPECT_GE(killed_in_write_phase, tries / 2) << "the kills missed the write phase";
+  EXPECT_GE(killed_in_write_phase, wanted) << "the kills missed the write phase";
   // A later run cleans up whatever a killed one left.
   ASSERT_EQ(run_lawgen("generate " + kPvtol + " --out " + out.string() + variants.args[0]).code, 0);
   EXPECT_EQ(variants.which(out), 0);
