@@ -50,7 +50,7 @@ add_library(lawgen_core STATIC
   emit/codegen.cpp
   report/derivation_report.cpp
 )
-target_include_directories(lawgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(lawgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(lawgen_core
   PUBLIC PkgConfig::GINAC tomlplusplus::tomlplusplus mstch::mstch Eigen3::Eigen
   PRIVATE lawgen_warnings)

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "output/markdown.hpp"  // the runtime's, shared with lawrun's report
+
 namespace lawgen::emit {
 
 namespace {
@@ -53,25 +55,7 @@ std::string cxx_string(const std::string& text) {
   return out + "\"";
 }
 
-std::string markdown(const std::string& text) {
-  std::string out;
-  // A line of Markdown that starts like a list item or a setext underline is one: escape its mark.
-  size_t digits = 0;
-  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
-  const bool ordered = digits > 0 && digits < text.size() && (text[digits] == '.' || text[digits] == ')');
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (is_control(c)) out += ' ';
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (std::string("\\`*_[]|#$~").find(c) != std::string::npos) out += std::string("\\") + c;
-    else if (i == 0 && (c == '-' || c == '+' || c == '=')) out += std::string("\\") + c;
-    else if (ordered && i == digits) out += std::string("\\") + c;
-    else out += c;
-  }
-  return out;
-}
+std::string markdown(const std::string& text) { return lawsim::markdown_text(text); }
 
 std::string latex_math(const std::string& text) {
   // Braces that match are kept; an unmatched one is escaped, so the fragment is balanced.

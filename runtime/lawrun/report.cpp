@@ -111,7 +111,7 @@ void write_how(std::string& md, const ReportInput& in) {
   }
   fmt::format_to(out, "- **Models.**");
   for (const auto* plant : plants) {
-    fmt::format_to(out, " `{}` ({}): {}.", plant->name, model_of(*in.registry, *plant), plant->title);
+    fmt::format_to(out, " `{}` ({}): {}.", plant->name, model_of(*in.registry, *plant), md_text(plant->title));
   }
   fmt::format_to(out,
                  " A law named `<plant>.<law>` runs on that plant; the thesis designs its FOSMC and backstepping "
@@ -217,7 +217,7 @@ void write_table(std::string& md, const ReportInput& in, const Scenario& scenari
 
 void write_scenario(std::string& md, const ReportInput& in, const Scenario& scenario) {
   auto out = std::back_inserter(md);
-  fmt::format_to(out, "### `{}`: {} (thesis figs. {})\n\n", scenario.name, scenario.title, scenario.figures);
+  fmt::format_to(out, "### `{}`: {} (thesis figs. {})\n\n", scenario.name, md_text(scenario.title), md_text(scenario.figures));
   std::vector<std::string> ic;
   for (const double v : scenario.ic) ic.push_back(num(v));
   fmt::format_to(out, "Initial condition, in the coordinates of `{}` ({}): ({}). Duration {} s.", scenario.ic_plant->name,
@@ -226,18 +226,18 @@ void write_scenario(std::string& md, const ReportInput& in, const Scenario& scen
   if (scenario.disturbance) {
     const auto& d = *scenario.disturbance;
     fmt::format_to(out, " Disturbance: d(t) = {} sin({} t) added to {}' ({}).", num(d.amplitude), num(d.frequency),
-                   d.state, d.description);
+                   d.state, md_text(d.description));
   }
   if (scenario.input_bias) {
     const auto& b = *scenario.input_bias;
-    fmt::format_to(out, " Input bias: the plant receives {} + {} ({}).", b.input, num(b.value), b.description);
+    fmt::format_to(out, " Input bias: the plant receives {} + {} ({}).", b.input, num(b.value), md_text(b.description));
   }
   if (!scenario.law_scales.empty()) {
     std::vector<std::string> models;
     for (const auto& scale : scenario.law_scales) models.push_back(scale.label());
     fmt::format_to(out, " Besides the exact law model, every run is repeated with: {}.", join(models));
   }
-  if (!scenario.notes.empty()) fmt::format_to(out, " {}", scenario.notes);
+  if (!scenario.notes.empty()) fmt::format_to(out, " {}", md_text(scenario.notes));
   fmt::format_to(out, "\n\n");
   if (!scenario.absent_laws.empty()) {
     std::vector<std::string> absent;
@@ -254,7 +254,7 @@ void write_scenario(std::string& md, const ReportInput& in, const Scenario& scen
     }
     if (!silent.empty()) fmt::format_to(out, "; without monitors, so absent from the surface plot: {}", join(silent));
     fmt::format_to(out, "):\n\n");
-    for (const auto& image : set.images) fmt::format_to(out, "![{}]({})\n", image.title, image.path);
+    for (const auto& image : set.images) fmt::format_to(out, "![{}]({})\n", md_text(image.title), image.path);
     md += '\n';
   }
   write_table(md, in, scenario);
@@ -265,7 +265,11 @@ void write_design(std::string& md, const ReportInput& in, const std::string& des
   for (const auto& s : in.file->scenarios) {
     if (s.design == design) scenarios.push_back(&s);
   }
-  const std::string& summary = *in.derivation->find(design);
+  // The summary is Markdown (lawgen escaped its texts); a control character would still break the
+  // quote it stands in.
+  std::string summary = *in.derivation->find(design);
+  for (char& ch : summary)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = ' ';
   const std::string heading = summary.substr(0, summary.find(':'));
   auto out = std::back_inserter(md);
   fmt::format_to(out, "## {}\n\n", heading);

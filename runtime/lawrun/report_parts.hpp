@@ -11,6 +11,7 @@
 
 #include "lawrun/report.hpp"
 #include "output/json.hpp"
+#include "output/markdown.hpp"
 
 namespace lawrun {
 
@@ -18,7 +19,10 @@ namespace lawrun {
 inline std::string num(double value) { return fmt::format("{:.3g}", value); }
 inline std::string num(const std::optional<double>& value) { return value ? num(*value) : "—"; }
 
-// A Markdown table cell: "|" would end it.
+// Text from the scenario file (titles, notes, figures) in Markdown: inert, whatever it holds.
+inline std::string md_text(const std::string& text) { return lawsim::markdown_text(text); }
+
+// A Markdown table cell of text lawrun computed: "|" would end it.
 inline std::string cell(const std::string& text) {
   std::string escaped;
   for (const char ch : text) {

@@ -38,7 +38,7 @@ void write_region(std::string& md, const ReportInput& in, const Region& region) 
     const bool on_grid = std::any_of(region.axes.begin(), region.axes.end(), [&](const GridAxis& a) { return a.index == i; });
     if (!on_grid) others.push_back(fmt::format("{} = {}", plant.state_names[i], num(region.ic[static_cast<std::size_t>(i)])));
   }
-  fmt::format_to(out, "### `{}`: {}\n\n", region.name, region.title);
+  fmt::format_to(out, "### `{}`: {}\n\n", region.name, md_text(region.title));
   fmt::format_to(out,
                  "Every law started from each of the {} points of the grid {} (the other states of `{}`: {}), "
                  "by {} for {} s. A start *converged* when the run converged (|x| below {} at the end, having "
@@ -46,7 +46,7 @@ void write_region(std::string& md, const ReportInput& in, const Region& region) 
                  "*rolled over* when the roll angle reached ±π/2 at some point, whatever came after.",
                  region.grid_size(), join(axes), plant.name, others.empty() ? std::string("none") : join(others),
                  region.method.label(), num(region.duration), in.file->run.settle_threshold);
-  if (!region.notes.empty()) fmt::format_to(out, " {}", region.notes);
+  if (!region.notes.empty()) fmt::format_to(out, " {}", md_text(region.notes));
   md += "\n\n";
   if (!region.absent_laws.empty()) {
     std::vector<std::string> absent;
@@ -70,7 +70,7 @@ void write_region(std::string& md, const ReportInput& in, const Region& region) 
     if (!in.region_images->empty()) images.push_back(&(*in.region_images)[i]);
   }
   md += '\n';
-  for (const auto* image : images) fmt::format_to(out, "![{}]({})\n", image->title, image->path);
+  for (const auto* image : images) fmt::format_to(out, "![{}]({})\n", md_text(image->title), image->path);
   if (!images.empty()) md += '\n';
 }
 

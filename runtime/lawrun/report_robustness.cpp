@@ -136,10 +136,10 @@ std::string condition_of(const Scenario& scenario, const std::optional<LawScale>
   if (law_model) parts.push_back(law_model->label());
   if (const auto& d = scenario.disturbance) {
     parts.push_back(fmt::format("disturbance {} sin({} t) on {}' ({})", num(d->amplitude), num(d->frequency), d->state,
-                                d->description));
+                                md_text(d->description)));
   }
   if (const auto& b = scenario.input_bias) {
-    parts.push_back(fmt::format("input bias {} on {} ({})", num(b->value), b->input, b->description));
+    parts.push_back(fmt::format("input bias {} on {} ({})", num(b->value), b->input, md_text(b->description)));
   }
   return parts.empty() ? "nominal" : join(parts);
 }

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -153,6 +154,18 @@ scenarios = ["bs", "bs_bias"]
   EXPECT_NE(script.find("x system \"touch CANARY\" #"), std::string::npos);
   EXPECT_EQ(script.find("\nsystem"), std::string::npos);
   EXPECT_EQ(script.find('\r'), std::string::npos);
+  // In report.md the strings are inert Markdown: no line of theirs, no heading, no code span.
+  std::istringstream report(read_file(out / "report.md"));
+  int lines = 0;
+  for (std::string line; std::getline(report, line); ++lines) {
+    EXPECT_NE(line.rfind("system", 0), 0u) << line;
+    EXPECT_NE(line.rfind("!touch", 0), 0u) << line;
+    EXPECT_EQ(line.find('\r'), std::string::npos) << line;
+    if (line.rfind("#", 0) == 0) EXPECT_TRUE(line.rfind("# ", 0) == 0 || line.rfind("## ", 0) == 0 ||
+                                             line.rfind("### `", 0) == 0) << line;
+  }
+  EXPECT_GT(lines, 10);
+  EXPECT_NE(read_file(out / "report.md").find("\\`touch CANARY\\`"), std::string::npos) << "the backquotes are escaped";
 }
 
 // What gnuplot makes of each quoted string is the string itself, control characters as spaces
