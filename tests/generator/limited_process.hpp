@@ -45,8 +45,12 @@ inline LimitedResult run_limited(std::vector<std::string> args, const std::files
     const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int in = ::open("/dev/null", O_RDONLY);
     if (o < 0 || e < 0 || in < 0 || ::dup2(o, 1) < 0 || ::dup2(e, 2) < 0 || ::dup2(in, 0) < 0) ::_exit(126);
+#if !defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer reserves terabytes of address space: its builds go without the limit (the
+    // timeout still ends an allocation storm).
     const rlimit as{limits.address_space, limits.address_space};
     if (::setrlimit(RLIMIT_AS, &as) != 0) ::_exit(126);
+#endif
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
