@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev    # tests
   libbenchmark-dev             # benchmarks
   gnuplot-nox                  # plots of the default job
+  parallel                     # GNU parallel: the sharded-sweep test drives lawrun shards with it
   clang                        # object-code tests: the generated laws compiled by clang too
   libclang-rt-14-dev           # libFuzzer and the sanitizer runtimes for clang (fuzz targets)
 )
