@@ -40,6 +40,7 @@ add_library(lawgen_core STATIC
   check/claims.cpp
   check/identity.cpp
   check/hurwitz.cpp
+  check/hurwitz_region.cpp
   check/structure.cpp
   emit/expr_graph.cpp
   emit/cse.cpp

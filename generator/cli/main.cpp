@@ -289,6 +289,7 @@ int run_check(const Options& o) {
       const char* result = !lc.decided ? "undecided" : lc.holds ? "ok" : fails ? "FAILS" : "fails (a finding)";
       std::cout << "  " << lc.law << " law on " << lc.model << ": " << result << ": " << lc.detail
                 << (lc.at.empty() ? "" : " [at " + lc.at + "]") << "\n";
+      if (lc.region) std::cout << "    over the parameters: " << lc.region->text() << "\n";
       for (const auto& p : lc.range)
         std::cout << "    at " << p.at << ": " << p.verdict << (fails_at(p) ? " (FAILS)" : "") << "\n";
     }

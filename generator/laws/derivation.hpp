@@ -14,6 +14,7 @@
 #include "check/claims.hpp"
 #include "check/definiteness.hpp"
 #include "check/hurwitz.hpp"
+#include "check/hurwitz_region.hpp"
 #include "laws/law.hpp"
 #include "laws/realize.hpp"
 #include "transforms/working_system.hpp"
@@ -47,6 +48,9 @@ struct LawCheck {
   // values, crossed), when the law depends on any.
   std::vector<LawCheck> range;
   std::string range_axes;  // e.g. "g ∈ {1, 9.81} × eps ∈ {0.01, 0.1, 0.5, 1}"
+  // Where in the parameters, all symbolic, the linearization is Hurwitz (exact conditions), when
+  // the law is differentiable at the origin; kNotComputed with the reason when that was too large.
+  std::optional<HurwitzRegion> region;
 };
 
 // An unknown constant of the true plant (step kind `unknown`). From that step on the design works

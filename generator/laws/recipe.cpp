@@ -6,6 +6,7 @@
 
 #include "check/definiteness.hpp"
 #include "check/hurwitz.hpp"
+#include "check/hurwitz_region.hpp"
 #include "check/identity.hpp"
 #include "emit/math_printer.hpp"
 #include "laws/recipe_steps.hpp"
@@ -75,45 +76,59 @@ void closed_loop(const Law& law, std::vector<ex>& states, std::vector<ex>& field
   }
 }
 
+// The closed loop prepared for linearization at the origin, in the parameters at `values` (all of
+// them symbolic when `values` is empty): the plant at its origin, the controller at its initial
+// state (the hover thrust of a dynamic extension is g, not 0). The switching term of sign() has
+// derivative 0 and is left out (it is recorded); sat() is linear near 0; laws with |s|^(1/2) are
+// not differentiable there.
+struct AtOrigin {
+  std::vector<ex> states, field;
+  GiNaC::exmap origin;
+  bool switching = false, smooth = true;
+  // "x' = 1, ..." where the origin is not an equilibrium; empty where it is.
+  std::string offset;
+};
+
+AtOrigin at_origin(const Law& law, const GiNaC::exmap& values) {
+  AtOrigin a;
+  closed_loop(law, a.states, a.field);
+  for (const auto& s : a.states) a.origin[s] = 0;
+  for (size_t i = 0; i < law.ctrl_state.size(); ++i)
+    a.origin[law.ctrl_state[i]] = i < law.ctrl_init_expr.size() ? substitute(law.ctrl_init_expr[i], values).normal()
+                                                                : ex(exact_value(law.ctrl_init[i]));
+  const ex w = GiNaC::wild(0);
+  for (auto& f : a.field) {
+    for_each_node(f, [&](const ex& x) {
+      if (!GiNaC::is_a<GiNaC::function>(x)) return;
+      const std::string n = GiNaC::ex_to<GiNaC::function>(x).get_name();
+      a.switching = a.switching || n == "sign";
+      a.smooth = a.smooth && n != "abs";
+    });
+    f = substitute(f, values).subs(sat(w) == w);
+  }
+  if (!a.smooth) return a;
+  for (size_t i = 0; i < a.states.size(); ++i) {
+    const ex v = canonical_simplify(substitute(a.field[i], a.origin));
+    if (!v.is_zero()) a.offset += (a.offset.empty() ? "" : ", ") + symbol_name(a.states[i]) + "' = " + emit::to_text(v);
+  }
+  return a;
+}
+
 // Linearization of the closed loop at the origin: is the origin an equilibrium, and is it
-// Hurwitz? The switching term of sign() has derivative 0 and is left out (it is recorded); sat()
-// is linear near 0; laws with |s|^(1/2) are not differentiable there and are not linearized.
+// Hurwitz?
 LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exmap& values) {
   LawCheck c;
   c.law = which;
   c.model = law.plant->name;
   c.what = "closed-loop linearization at the origin";
-  std::vector<ex> states, field;
-  closed_loop(law, states, field);
-  // The plant at its origin, the controller at its initial state (the hover thrust of a dynamic
-  // extension is g, not 0).
-  GiNaC::exmap origin;
-  for (const auto& s : states) origin[s] = 0;
-  for (size_t i = 0; i < law.ctrl_state.size(); ++i)
-    origin[law.ctrl_state[i]] = i < law.ctrl_init_expr.size() ? substitute(law.ctrl_init_expr[i], values).normal()
-                                                              : ex(exact_value(law.ctrl_init[i]));
-  const ex w = GiNaC::wild(0);
-  bool switching = false, smooth = true;
-  for (auto& f : field) {
-    for_each_node(f, [&](const ex& x) {
-      if (!GiNaC::is_a<GiNaC::function>(x)) return;
-      const std::string n = GiNaC::ex_to<GiNaC::function>(x).get_name();
-      switching = switching || n == "sign";
-      smooth = smooth && n != "abs";
-    });
-    f = substitute(f, values).subs(sat(w) == w);
-  }
+  const AtOrigin a = at_origin(law, values);
+  const auto& [states, field, origin, switching, smooth, offset] = a;
   if (!smooth) {
     c.holds = false;
     c.decided = false;
     c.detail = "not differentiable at the origin (|s|^(1/2) terms); not linearized";
     c.verdict = "not linearizable";
     return c;
-  }
-  std::string offset;
-  for (size_t i = 0; i < states.size(); ++i) {
-    const ex v = canonical_simplify(substitute(field[i], origin));
-    if (!v.is_zero()) offset += (offset.empty() ? "" : ", ") + symbol_name(states[i]) + "' = " + emit::to_text(v);
   }
   if (!offset.empty()) {
     c.holds = false;
@@ -156,6 +171,32 @@ std::string point_text(const Project& project, const std::vector<ex>& field, con
   return text;
 }
 
+// Where in the parameters (the plant's and the law's, all symbolic) the linearization at the
+// origin is Hurwitz, when the origin is an equilibrium for all of them.
+std::optional<HurwitzRegion> symbolic_region(const Law& law) {
+  const AtOrigin a = at_origin(law, {});
+  if (!a.smooth) return std::nullopt;
+  HurwitzRegion r;
+  if (!a.offset.empty()) {
+    r.reason = "the origin is an equilibrium only at some values of the parameters (" + a.offset + " there)";
+    return r;
+  }
+  std::vector<ex> positive;
+  for (const auto* params : {&law.plant->params, &law.params})
+    for (const auto& p : *params)
+      if (p.positive) positive.push_back(p.symbol);
+  return hurwitz_region(jacobian_at(a.field, a.states, a.origin), positive);
+}
+
+// The region must contain exactly the points the exact numeric check found Hurwitz: a symbolic
+// slip (a lost factor, a wrong sign of a determinant) fails here, at generation time.
+void cross_check(const HurwitzRegion& region, const LawCheck& point, const GiNaC::exmap& values, const Law& law) {
+  if (region.kind == HurwitzRegion::Kind::kNotComputed || !point.roots) return;
+  if (region.contains(values) != point.holds)
+    throw std::logic_error("the Hurwitz region of " + law.qualified_name() + " (" + region.text() + ") and the check at " +
+                           point.at + " (" + point.verdict + ") disagree");
+}
+
 // `linear_check` at the defaults, and at every point of the declared parameter range (the
 // crossed `check_at` values of the plant parameters the closed loop depends on).
 LawCheck range_check(const Project& project, const Law& law, const std::string& which, const GiNaC::exmap& values) {
@@ -164,6 +205,8 @@ LawCheck range_check(const Project& project, const Law& law, const std::string& 
   for (const auto& init : law.ctrl_init_expr) field.push_back(init);
   LawCheck c = linear_check(law, which, values);
   c.at = point_text(project, field, values);
+  c.region = symbolic_region(law);
+  if (c.region) cross_check(*c.region, c, values, law);
   std::vector<std::pair<ex, std::vector<double>>> axes;
   for (const auto& plant : project.plants)
     for (const auto& p : plant.params)
@@ -181,6 +224,7 @@ LawCheck range_check(const Project& project, const Law& law, const std::string& 
     for (size_t a = 0; a < axes.size(); ++a) at[axes[a].first] = exact_value(axes[a].second[index[a]]);
     LawCheck point = linear_check(law, which, at);
     point.at = point_text(project, field, at);
+    if (c.region) cross_check(*c.region, point, at, law);
     c.range.push_back(std::move(point));
     size_t a = 0;
     while (a < axes.size() && ++index[a] == axes[a].second.size()) index[a++] = 0;

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "emit/math_printer.hpp"
 #include "output/derivation_format.hpp"  // shared with lawrun, which reads it
 #include "output/json.hpp"               // the runtime's writer, shared with lawsim and lawrun
 #include "report/derivation_report.hpp"
@@ -40,6 +41,23 @@ void check(lawsim::JsonWriter& j, const LawCheck& lc) {
   j.key("what").string(lc.what);
   point(j, lc);
   j.key("range_axes").string(lc.range_axes);
+  if (lc.region) {
+    j.key("region").begin_object();
+    j.key("kind").string(lc.region->kind_name());
+    j.key("conditions").begin_array();
+    for (const auto& c : lc.region->conditions) {
+      j.begin_object();
+      j.key("expr").string(emit::to_text(c.expr));
+      j.key("relation").string(c.nonzero_only ? "!=" : ">");
+      j.end_object();
+    }
+    j.end_array();
+    j.key("reason").string(lc.region->reason);
+    j.key("text").string(lc.region->text());
+    j.end_object();
+  } else {
+    j.key("region").null();
+  }
   j.key("range").begin_array();
   for (const auto& p : lc.range) {
     j.begin_object();

@@ -14,12 +14,18 @@
 //                    "checks": [ { "law", "model", "what", "at", "verdict", "decided", "holds",
 //                                  "roots", "detail", "range_axes",
 //                                  "range": [ { "at", "verdict", "decided", "holds", "roots",
-//                                               "detail" } ] } ]
+//                                               "detail" } ],
+//                                  "region": { "kind", "conditions": [ { "expr", "relation" } ],
+//                                              "reason", "text" } } ]
 //                  } ] }
 // Claim expressions are in lawgen's plain-text syntax (the one specs are written in); "verdict"
 // words are those of derivation.md. "roots" is { "left", "imaginary_axis", "right" }: the exact
 // root counts of the linearization at that point, with multiplicity (null where none was
-// computed: not linearizable, not an equilibrium).
+// computed: not linearizable, not an equilibrium). "region" (null when the law is not
+// differentiable at the origin) is where the linearization is Hurwitz with every parameter
+// symbolic: "kind" "always" (every value in the declared domain), "conditions" (exactly where
+// every "expr" "relation" 0 holds, relation ">" or "!="), "never" or "not_computed" ("reason"
+// says why: too large, or the origin an equilibrium only at some values).
 #pragma once
 
 #include <string>

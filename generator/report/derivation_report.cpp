@@ -72,6 +72,9 @@ std::string stability_phrase(const LawCheck& lc) {
     s += "; over the " + std::to_string(lc.range.size()) + " points of the declared range " + lc.range_axes + ": " +
          join(parts, ", ", " and ");
   }
+  if (lc.region && lc.region->kind != HurwitzRegion::Kind::kNotComputed)
+    s += "; over every value of the parameters: " +
+         (lc.region->kind == HurwitzRegion::Kind::kConditions ? lc.region->brief() : lc.region->text());
   return s;
 }
 
@@ -189,6 +192,12 @@ std::string derivation_report(const Project& project, const emit::TemplateSet& t
                                     {"at", text_node(points_text(points))},
                                     {"result", text_node(verdict)},
                                     {"detail", text_node("at " + points.front()->at + ": " + points.front()->detail)}});
+      if (lc.region)
+        checks.push_back(mstch::map{{"law", text_node(law)},
+                                    {"model", text_node(lc.model)},
+                                    {"at", text_node("every value, symbolically")},
+                                    {"result", text_node(lc.region->brief())},
+                                    {"detail", text_node(lc.region->text())}});
     }
     for (const auto& l : d.laws) laws.push_back(l);
     designs.push_back(mstch::map{{"name", text_node(design_name(d))},

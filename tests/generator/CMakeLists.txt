@@ -13,6 +13,7 @@ add_executable(generator_tests
   test_adaptive.cpp
   test_derivation_json.cpp
   test_structure.cpp
+  test_hurwitz_region.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
 target_include_directories(generator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)  # json_parse.hpp

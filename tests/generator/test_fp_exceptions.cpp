@@ -10,7 +10,7 @@
 //     shifted to ubar + delta*sign_nz(ubar) with delta > 0, and sign_nz is never 0, so
 //     |denominator| >= delta for every real ubar, zero thrust included;
 //   - every other denominator is a parameter the spec declares positive or nonzero (m, J, eps,
-//     phi, ...); a parameter declared neither may be anything, 0 included (g = 0);
+//     phi, g, ...); a parameter declared neither may be anything, 0 included;
 //   - square roots are of |.| (super-twisting); no law divides by cos(theta): theta is free.
 // So every finite state, controller state and input is in the domain, with the parameters of
 // their declared signs: no input here may raise one of the three exceptions.

@@ -131,9 +131,10 @@ TEST_F(Smoke, LawsimEnforcesTheConstraintsOfTheSpecAndRecipe) {
                         {"parameter 'c1' of law 'pvtol.flat_bs' must be positive, got -1"});
   expect_lawsim_refuses({"--law", "pvtol.thesis_asmc_derived", "--set", "plant.m=0"},
                         {"parameter 'm' of plant 'pvtol' must be positive, got 0"});
+  // Gravity is declared positive: the hover thrust is g, and the Hurwitz regions hold for g > 0.
+  expect_lawsim_refuses({"--law", "pvtol.flat_bs", "--set", "g=-1", "--csv", csv},
+                        {"parameter 'g' of plant 'pvtol' must be positive, got -1"});
   EXPECT_FALSE(fs::exists(csv));
-  // g is unconstrained.
-  EXPECT_EQ(run(LAWSIM_EXE, {"--law", "pvtol.flat_bs", "--set", "g=-1", "--t-end", "0.1"}).exit_code, 0);
 }
 
 TEST_F(Smoke, LawsimStepsFromTheStartOfAFarEndTime) {
