@@ -3,7 +3,8 @@
 //
 // The laws come from the `registry.hpp` that lawgen generates, found on the include path, so the
 // same source builds against any registry; the tests build it against a fixture project that the
-// build generates with lawgen.
+// build generates with lawgen. With --spec they come from a spec instead, generated, compiled and
+// loaded at run time (jit/loader.hpp), and run by the same code.
 // Every input is checked before anything runs or any file is touched: bad input is one line on
 // stderr and exit status 2.
 
@@ -21,6 +22,7 @@
 #include <Eigen/Core>
 #include <fmt/format.h>
 
+#include "jit/loader.hpp"
 #include "lawsim/report.hpp"
 #include "lawsim/request.hpp"
 #include "output/atomic_file.hpp"
@@ -32,6 +34,10 @@
 #include "simulation/closed_loop.hpp"
 #include "simulation/simulate.hpp"
 #include "simulation/summary.hpp"
+
+#if !defined(LAWGEN_JIT_LAWGEN_FROM_BUILD) || !defined(LAWGEN_JIT_SOURCE_FROM_BUILD)
+#error "LAWGEN_JIT_LAWGEN_FROM_BUILD and LAWGEN_JIT_SOURCE_FROM_BUILD must be defined by the build"
+#endif
 
 namespace {
 
@@ -73,6 +79,15 @@ Summary:
   A run that ends early stops where it ended: the summary and the CSV (every row up to that
   time, and a last row there) are written in full. The CSV may have at most {max_rows} rows
   (--t-end / --output-dt).
+
+Laws from a spec (--spec FILE):
+  lawsim runs lawgen on FILE, compiles the generated laws into a shared object with the C++
+  compiler ($CXX, else {build_cxx} if it exists, else c++ from $PATH) and loads it; --law then
+  names one of the spec's laws, and everything else is as for a built-in law. The result is
+  cached in --cache-dir (default $XDG_CACHE_HOME/lawgen, else ~/.cache/lawgen), keyed by what
+  lawgen generated and the compiler: lawgen runs every time, the compiler only when that changed.
+  stderr says "compiled" or "cached". lawgen is the one beside lawsim (or --lawgen FILE). A cache
+  folder or entry that is not yours or is writable by others is refused.
 
 Exit status (the same convention for lawgen, lawsim and lawrun):
   0 the run completed; 1 it ended early (diverged, step_size_too_small, step_limit or stalled; the output
@@ -139,15 +154,42 @@ lawsim::Summary time_runs(const Request& r, int runs, WallTime& wall) {
   return first;
 }
 
+// The laws of --spec, generated, compiled (unless cached) and loaded.
+LawList load_spec_laws(const CommandLine& cl, const char* argv0) {
+  lawgen_jit::LoadOptions options;
+  options.spec = cl.spec;
+  options.cache_dir = cl.cache_dir;
+  options.lawgen = cl.lawgen;
+  options.resources = lawgen_jit::find_jit_resources(lawsim::executable_path(argv0), LAWGEN_JIT_LAWGEN_FROM_BUILD,
+                                                     LAWGEN_JIT_SOURCE_FROM_BUILD);
+  const auto start = std::chrono::steady_clock::now();
+  lawgen_jit::LoadedLaws loaded;
+  try {
+    loaded = lawgen_jit::load_spec(options);
+  } catch (const lawgen_jit::JitError& e) {
+    throw UsageError(e.what());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print(stderr, "lawsim: {} {} ({} laws, {:.1f} s): {}\n", loaded.compiled ? "compiled" : "cached", cl.spec,
+             loaded.laws.size(), seconds, loaded.entry.string());
+  return loaded.laws;
+}
+
 int run(int argc, char** argv) {
   CommandLine cl;
   CLI::App app("Simulates a generated control law in closed loop with its plant.", "lawsim");
-  app.footer(fmt::format(kFooter, fmt::arg("max_rows", lawsim::kMaxTrajectoryRows),
+  app.footer(fmt::format(kFooter, fmt::arg("build_cxx", lawgen_jit::build_compiler()), fmt::arg("max_rows", lawsim::kMaxTrajectoryRows),
                          fmt::arg("stall_window", lawsim::kStallWindow), fmt::arg("stall_fraction", lawsim::kStallStepFraction),
                          fmt::arg("collapse", lawsim::kStallCollapse), fmt::arg("growth", lawsim::kStallGrowth)));
   app.set_version_flag("--version", LAWGEN_VERSION);
   app.add_flag("--list-laws", cl.list_laws, "List the laws: name, plant, dimensions, title");
   app.add_option("--law", cl.law, "The law to simulate, as <plant>.<law>")->type_name("NAME");
+  auto* spec = app.add_option("--spec", cl.spec, "Take the laws from this lawgen spec, compiled at run time (see Laws from a spec)")
+                   ->type_name("FILE");
+  app.add_option("--cache-dir", cl.cache_dir, "Where --spec caches its compiled laws")->type_name("DIR")->needs(spec);
+  app.add_option("--lawgen", cl.lawgen, "The lawgen that --spec runs (default: the one beside lawsim)")
+      ->type_name("FILE")
+      ->needs(spec);
   auto* ic = app.add_option("--ic", cl.ic, "Initial plant state, one value per state (default all 0)")
                  ->type_name("V1,V2,...");
   auto* ctrl_ic = app.add_option("--ctrl-ic", cl.ctrl_ic, "Initial controller state (default the law's)")
@@ -190,11 +232,12 @@ int run(int argc, char** argv) {
   cl.repeat_given = repeat->count() > 0;
   cl.csv_given = csv->count() > 0;
 
+  const LawList laws = cl.spec.empty() ? LawList(gen::kLaws.begin(), gen::kLaws.end()) : load_spec_laws(cl, argv[0]);
   if (cl.list_laws) {
-    list_laws();
+    list_laws(laws);
     return 0;
   }
-  const Request r = check(cl);
+  const Request r = check(cl, laws);
   std::optional<lawsim::Summary> summary;
   if (r.csv) summary = run_recorded(r);
   std::optional<WallTime> wall;

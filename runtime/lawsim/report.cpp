@@ -76,14 +76,14 @@ void print_text(const Request& r, const lawsim::Summary& s, const std::optional<
   if (wall) fmt::print("  wall time per run over {} runs: mean {:.3g} s, min {:.3g} s\n", wall->runs, wall->mean_s, wall->min_s);
 }
 
-void list_laws() {
+void list_laws(const LawList& laws) {
   std::size_t name_width = 0;
   std::size_t plant_width = 0;
-  for (const gen::LawInfo* law : gen::kLaws) {
+  for (const gen::LawInfo* law : laws) {
     name_width = std::max(name_width, std::string_view(law->name).size());
     plant_width = std::max(plant_width, std::string_view(law->plant->name).size());
   }
-  for (const gen::LawInfo* law : gen::kLaws) {
+  for (const gen::LawInfo* law : laws) {
     const auto dims = fmt::format("{} states, {} inputs, {} ctrl states", law->plant->num_states,
                                   law->plant->num_inputs, law->num_ctrl_states);
     fmt::print("{:<{}}  {:<{}}  {}  {}\n", law->name, name_width, law->plant->name, plant_width, dims, law->title);

@@ -17,6 +17,6 @@ struct WallTime {
 
 void print_json(const Request& r, const lawsim::Summary& s, const std::optional<WallTime>& wall);
 void print_text(const Request& r, const lawsim::Summary& s, const std::optional<WallTime>& wall);
-void list_laws();
+void list_laws(const LawList& laws);
 
 }  // namespace lawsim_cli

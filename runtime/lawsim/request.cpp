@@ -83,12 +83,15 @@ Eigen::VectorXd defaults(const double* values, int count) {
   return count > 0 ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(values, count)) : Eigen::VectorXd();
 }
 
-const gen::LawInfo* find_law(const std::string& name) {
+const gen::LawInfo* find_law(const std::string& name, const LawList& laws, const std::string& spec) {
   if (name.empty()) usage_error("--law: a law is required (see --list-laws)");
-  for (const gen::LawInfo* law : gen::kLaws) {
+  for (const gen::LawInfo* law : laws) {
     if (name == law->name) return law;
   }
-  usage_error("--law: unknown law '{}' (see --list-laws)", name);
+  if (spec.empty()) usage_error("--law: unknown law '{}' (see --list-laws)", name);
+  std::vector<std::string> names;
+  for (const gen::LawInfo* law : laws) names.push_back(law->name);
+  usage_error("--law: '{}' is not a law of --spec '{}' (it has: {})", name, spec, join(names));
 }
 
 // Applies one --set; the key is NAME, plant.NAME or law.NAME.
@@ -153,9 +156,9 @@ std::string method_name(const lawsim::SimOptions& sim) {
   return "unknown";
 }
 
-Request check(const CommandLine& cl) {
+Request check(const CommandLine& cl, const LawList& laws) {
   Request r;
-  r.law = find_law(cl.law);
+  r.law = find_law(cl.law, laws, cl.spec);
   const gen::LawInfo& law = *r.law;
   const gen::PlantInfo& plant = *law.plant;
 

@@ -35,6 +35,9 @@ template <class... Args>
 // The command line as given, before checking.
 struct CommandLine {
   std::string law;
+  std::string spec;       // --spec: the laws come from this spec (loaded at run time), not the built-in registry
+  std::string cache_dir;  // --cache-dir and --lawgen: for --spec; empty: the defaults
+  std::string lawgen;
   bool list_laws = false;
   std::string ic;        // the lists and paths count only if given (see *_given)
   std::string ctrl_ic;
@@ -69,8 +72,11 @@ struct Request {
   bool json = false;
 };
 
-// Checks every option of `cl`; a UsageError names the first that is wrong.
-Request check(const CommandLine& cl);
+// The laws lawsim can run: the built-in registry's, or those of --spec.
+using LawList = std::vector<const gen::LawInfo*>;
+
+// Checks every option of `cl` against `laws`; a UsageError names the first that is wrong.
+Request check(const CommandLine& cl, const LawList& laws);
 
 // The generated names of an array of `count` entries.
 std::vector<std::string> names_of(const char* const* names, int count);
