@@ -221,10 +221,11 @@ struct Fd {
   }
 };
 
-// Opens `name` in the folder `dir_fd` without following a symbolic link, and checks it is what
-// `is_type` wants and trusted.
-int open_trusted(int dir_fd, const fs::path& path, int flags, bool want_dir) {
-  const int fd = ::openat(dir_fd, path.c_str(), flags | O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+// Opens `name` (relative to the folder `dir_fd`; `path` in messages) without following a symbolic
+// link, and checks that it is a folder (want_dir) or a regular file, and trusted.
+int open_trusted(int dir_fd, const fs::path& name, const fs::path& path, int flags, bool want_dir) {
+  const int fd = ::openat(dir_fd, name.c_str(), flags | O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0 && errno == ELOOP) fail("refusing the cache entry '{}': it is a symbolic link", path.string());
   if (fd < 0) fail("cannot open the cache entry '{}': {}", path.string(), std::strerror(errno));
   struct stat info {};
   if (::fstat(fd, &info) != 0 || (want_dir ? !S_ISDIR(info.st_mode) : !S_ISREG(info.st_mode))) {
@@ -239,9 +240,9 @@ int open_trusted(int dir_fd, const fs::path& path, int flags, bool want_dir) {
 }
 
 std::vector<const LAWGEN_JIT_NAMESPACE::LawInfo*> open_plugin(const fs::path& entry, const std::string& key) {
-  const Fd dir{open_trusted(AT_FDCWD, entry, O_DIRECTORY, true)};
+  const Fd dir{open_trusted(AT_FDCWD, entry, entry, O_DIRECTORY, true)};
   const fs::path file = entry / kPluginFile;
-  const Fd plugin{open_trusted(dir.fd, kPluginFile, 0, false)};
+  const Fd plugin{open_trusted(dir.fd, kPluginFile, file, 0, false)};
   // Loaded through the descriptor just checked, so that the file checked is the file loaded. Never
   // closed: the laws' function pointers are used until the process ends.
   void* handle = ::dlopen(fmt::format("/proc/self/fd/{}", plugin.fd).c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -315,19 +316,22 @@ LoadedLaws load_spec(const LoadOptions& options) {
   const std::string key = fingerprint(generated, plugin_source, cxx);
   loaded.entry = cache / key;
   struct stat info {};
-  if (::lstat(loaded.entry.c_str(), &info) != 0) {
-    compile(cxx, plugin_source, generated, key, scratch.path() / kPluginFile, scratch.path());
-    fs::remove(fs::path(generated.string() + ".lawgen-lock"));
-    // The whole entry appears at once. Another process that renamed its own first wins: its entry
-    // holds the same plugin.
-    if (::rename(scratch.path().c_str(), loaded.entry.c_str()) == 0) {
-      scratch.release();
-    } else if (errno != EEXIST && errno != ENOTEMPTY) {
-      fail("--cache-dir: cannot create '{}': {}", loaded.entry.string(), std::strerror(errno));
-    }
-    loaded.compiled = true;
+  if (::lstat(loaded.entry.c_str(), &info) == 0) {
+    loaded.laws = open_plugin(loaded.entry, key);
+    return loaded;
   }
-  loaded.laws = open_plugin(loaded.entry, key);
+  compile(cxx, plugin_source, generated, key, scratch.path() / kPluginFile, scratch.path());
+  fs::remove(fs::path(generated.string() + ".lawgen-lock"));
+  // Loaded before it is cached, so that a plugin that does not load never becomes an entry.
+  loaded.laws = open_plugin(scratch.path(), key);
+  loaded.compiled = true;
+  // The whole entry appears at once. Another process that renamed its own first wins: its entry
+  // holds the same plugin.
+  if (::rename(scratch.path().c_str(), loaded.entry.c_str()) == 0) {
+    scratch.release();
+  } else if (errno != EEXIST && errno != ENOTEMPTY) {
+    fail("--cache-dir: cannot create '{}': {}", loaded.entry.string(), std::strerror(errno));
+  }
   return loaded;
 }
 

@@ -154,8 +154,9 @@ lawsim::Summary time_runs(const Request& r, int runs, WallTime& wall) {
   return first;
 }
 
-// The laws of --spec, generated, compiled (unless cached) and loaded.
-LawList load_spec_laws(const CommandLine& cl, const char* argv0) {
+// The laws of --spec, generated, compiled (unless cached) and loaded, and the line that says which
+// (printed once the rest of the command line is found good, so that bad input stays one line).
+LawList load_spec_laws(const CommandLine& cl, const char* argv0, std::string& note) {
   lawgen_jit::LoadOptions options;
   options.spec = cl.spec;
   options.cache_dir = cl.cache_dir;
@@ -170,8 +171,8 @@ LawList load_spec_laws(const CommandLine& cl, const char* argv0) {
     throw UsageError(e.what());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print(stderr, "lawsim: {} {} ({} laws, {:.1f} s): {}\n", loaded.compiled ? "compiled" : "cached", cl.spec,
-             loaded.laws.size(), seconds, loaded.entry.string());
+  note = fmt::format("lawsim: {} {} ({} laws, {:.1f} s): {}\n", loaded.compiled ? "compiled" : "cached", cl.spec,
+                     loaded.laws.size(), seconds, loaded.entry.string());
   return loaded.laws;
 }
 
@@ -232,12 +233,16 @@ int run(int argc, char** argv) {
   cl.repeat_given = repeat->count() > 0;
   cl.csv_given = csv->count() > 0;
 
-  const LawList laws = cl.spec.empty() ? LawList(gen::kLaws.begin(), gen::kLaws.end()) : load_spec_laws(cl, argv[0]);
+  std::string spec_note;
+  const LawList laws =
+      cl.spec.empty() ? LawList(gen::kLaws.begin(), gen::kLaws.end()) : load_spec_laws(cl, argv[0], spec_note);
   if (cl.list_laws) {
+    fmt::print(stderr, "{}", spec_note);
     list_laws(laws);
     return 0;
   }
   const Request r = check(cl, laws);
+  fmt::print(stderr, "{}", spec_note);
   std::optional<lawsim::Summary> summary;
   if (r.csv) summary = run_recorded(r);
   std::optional<WallTime> wall;

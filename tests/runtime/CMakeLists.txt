@@ -38,6 +38,25 @@ target_compile_definitions(lawsim_cli_tests PRIVATE LAWSIM_FIXTURE_EXE="$<TARGET
 add_dependencies(lawsim_cli_tests lawsim_fixture)
 lawgen_discover_tests(lawsim_cli_tests LABELS cli quick)
 
+# lawsim --spec (runtime/jit): the shipped lawsim, lawgen and C++ compiler on the shipped examples.
+# The hostile-path, bad-setup, untrusted-cache and concurrency cases are security tests too.
+if(TARGET lawsim)
+  add_executable(lawsim_spec_tests test_lawsim_spec.cpp)
+  target_include_directories(lawsim_spec_tests PRIVATE ${LAWGEN_GENERATED_DIR})  # lawsim's law_table.hpp
+  target_link_libraries(lawsim_spec_tests PRIVATE GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(lawsim_spec_tests PRIVATE
+    LAWSIM_EXE="$<TARGET_FILE:lawsim>"
+    LAWGEN_EXE="$<TARGET_FILE:lawgen>"
+    LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
+    LAWGEN_JIT_SOURCES="${PROJECT_SOURCE_DIR}/runtime/jit"
+    LAWGEN_BUILD_CXX="${CMAKE_CXX_COMPILER}"
+    LAWSIM_SPEC_CACHE="${CMAKE_CURRENT_BINARY_DIR}/lawsim-spec-cache")
+  add_dependencies(lawsim_spec_tests lawsim lawgen)
+  set(security_cases "LawsimSpec.TwoLawsims*:LawsimSpec.BadSetup*:LawsimSpec.HostilePaths*:LawsimSpec.AnUntrusted*:LawsimSpec.AnInstalled*")
+  lawgen_discover_tests(lawsim_spec_tests LABELS cli codegen FILTER "-${security_cases}")
+  lawgen_discover_tests(lawsim_spec_tests LABELS cli codegen security FILTER "${security_cases}")
+endif()
+
 # lawrun: its library against the generated registry (scenario files, perturbations, region
 # grids, metrics, the report's sections, and the real laws' behaviour), and its command line.
 if(TARGET lawrun)
