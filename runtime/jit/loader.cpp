@@ -239,14 +239,15 @@ int open_trusted(int dir_fd, const fs::path& name, const fs::path& path, int fla
   return fd;
 }
 
-std::vector<const LAWGEN_JIT_NAMESPACE::LawInfo*> open_plugin(const fs::path& entry, const std::string& key) {
+// Loads the plugin of `entry` (a cache entry, or the scratch folder it is built in) into `loaded`.
+void open_plugin(const fs::path& entry, const std::string& key, LoadedRegistry& loaded) {
   const Fd dir{open_trusted(AT_FDCWD, entry, entry, O_DIRECTORY, true)};
   const fs::path file = entry / kPluginFile;
   const Fd plugin{open_trusted(dir.fd, kPluginFile, file, 0, false)};
   // Loaded through the descriptor just checked, so that the file checked is the file loaded. Never
   // closed: the laws' function pointers are used until the process ends.
   void* handle = ::dlopen(fmt::format("/proc/self/fd/{}", plugin.fd).c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) fail("cannot load '{}': {} (remove the entry to rebuild it)", file.string(), ::dlerror());
+  if (handle == nullptr) fail("cannot load '{}': {}", file.string(), ::dlerror());
   const auto entry_point = reinterpret_cast<PluginEntryFn>(::dlsym(handle, kEntrySymbol));
   if (entry_point == nullptr)
     fail("'{}' is not a lawgen plugin: it exports no {} (remove the entry to rebuild it)", file.string(), kEntrySymbol);
@@ -261,7 +262,9 @@ std::vector<const LAWGEN_JIT_NAMESPACE::LawInfo*> open_plugin(const fs::path& en
          file.string(), record.layout[0], record.layout[kLawLayoutAt], kTableLayout[0], kTableLayout[kLawLayoutAt]);
   if (record.fingerprint == nullptr || key != record.fingerprint)
     fail("'{}' was compiled for another cache key than its folder's: remove the entry to rebuild it", file.string());
-  return {record.laws, record.laws + record.count};
+  loaded.plants.assign(record.plants, record.plants + record.num_plants);
+  loaded.laws.assign(record.laws, record.laws + record.num_laws);
+  loaded.design_maps.assign(record.design_maps, record.design_maps + record.num_design_maps);
 }
 
 }  // namespace
@@ -292,7 +295,7 @@ fs::path default_cache_dir() {
 
 const char* build_compiler() { return LAWGEN_JIT_BUILD_CXX; }
 
-LoadedLaws load_spec(const LoadOptions& options) {
+LoadedRegistry load_spec(const LoadOptions& options) {
   const fs::path spec = fs::absolute(options.spec);
   fs::path lawgen = options.lawgen;
   if (lawgen.empty()) {
@@ -312,18 +315,18 @@ LoadedLaws load_spec(const LoadOptions& options) {
   Scratch scratch(cache);
   const fs::path generated = scratch.path() / kGeneratedFolder;
   generate(lawgen, spec, generated, scratch.path());
-  LoadedLaws loaded;
+  LoadedRegistry loaded;
   const std::string key = fingerprint(generated, plugin_source, cxx);
   loaded.entry = cache / key;
   struct stat info {};
   if (::lstat(loaded.entry.c_str(), &info) == 0) {
-    loaded.laws = open_plugin(loaded.entry, key);
+    open_plugin(loaded.entry, key, loaded);
     return loaded;
   }
   compile(cxx, plugin_source, generated, key, scratch.path() / kPluginFile, scratch.path());
   fs::remove(fs::path(generated.string() + ".lawgen-lock"));
   // Loaded before it is cached, so that a plugin that does not load never becomes an entry.
-  loaded.laws = open_plugin(scratch.path(), key);
+  open_plugin(scratch.path(), key, loaded);
   loaded.compiled = true;
   // The whole entry appears at once. Another process that renamed its own first wins: its entry
   // holds the same plugin.

@@ -51,9 +51,12 @@ struct LoadOptions {
   JitResources resources;
 };
 
-struct LoadedLaws {
-  std::vector<const LAWGEN_JIT_NAMESPACE::LawInfo*> laws;  // valid for the rest of the process
-  std::filesystem::path entry;  // the cache entry: generated/ (lawgen's output) and registry.so
+// The spec's registry (its registry.hpp's lists), valid for the rest of the process.
+struct LoadedRegistry {
+  std::vector<const LAWGEN_JIT_NAMESPACE::PlantInfo*> plants;
+  std::vector<const LAWGEN_JIT_NAMESPACE::LawInfo*> laws;
+  std::vector<const LAWGEN_JIT_NAMESPACE::DesignMapInfo*> design_maps;
+  std::filesystem::path entry;  // the cache entry: generated/ (lawgen's output, report/ too) and registry.so
   bool compiled = false;        // false: the entry was in the cache
 };
 
@@ -64,7 +67,7 @@ std::filesystem::path default_cache_dir();
 // else this one if it is still there, else `c++` from $PATH.
 const char* build_compiler();
 
-// Generates, compiles (unless cached) and loads the laws of `options.spec`. Throws JitError.
-LoadedLaws load_spec(const LoadOptions& options);
+// Generates, compiles (unless cached) and loads the registry of `options.spec`. Throws JitError.
+LoadedRegistry load_spec(const LoadOptions& options);
 
 }  // namespace lawgen_jit

@@ -26,12 +26,12 @@ namespace lawgen_jit {
 inline constexpr std::uint32_t kAbiVersion = 1;
 inline constexpr const char* kEntrySymbol = "lawgen_plugin_entry";
 
-// sizeof, alignof and the offset of every field the tools read, of PlantInfo then LawInfo, then
-// sizeof(ParamConstraint).
-using TableLayout = std::array<std::uint32_t, 33>;
+// sizeof, alignof and the offset of every field the tools read, of PlantInfo, LawInfo and
+// DesignMapInfo, then sizeof(ParamConstraint).
+using TableLayout = std::array<std::uint32_t, 39>;
 inline constexpr std::size_t kLawLayoutAt = 15;  // where LawInfo's sizeof is
 
-template <class Plant, class Law, class Constraint>
+template <class Plant, class Law, class DesignMap, class Constraint>
 constexpr TableLayout table_layout() {
 #define LAWGEN_JIT_AT(type, field) static_cast<std::uint32_t>(offsetof(type, field))
   return {static_cast<std::uint32_t>(sizeof(Plant)), static_cast<std::uint32_t>(alignof(Plant)),
@@ -46,21 +46,30 @@ constexpr TableLayout table_layout() {
           LAWGEN_JIT_AT(Law, ctrl_state_names), LAWGEN_JIT_AT(Law, ctrl_state_init), LAWGEN_JIT_AT(Law, param_names),
           LAWGEN_JIT_AT(Law, param_defaults), LAWGEN_JIT_AT(Law, param_constraints), LAWGEN_JIT_AT(Law, monitor_names),
           LAWGEN_JIT_AT(Law, eval), LAWGEN_JIT_AT(Law, monitors), LAWGEN_JIT_AT(Law, ctrl_init),
+          static_cast<std::uint32_t>(sizeof(DesignMap)), static_cast<std::uint32_t>(alignof(DesignMap)),
+          LAWGEN_JIT_AT(DesignMap, law), LAWGEN_JIT_AT(DesignMap, true_plant), LAWGEN_JIT_AT(DesignMap, design_from_plant),
+          LAWGEN_JIT_AT(DesignMap, plant_from_design),
           static_cast<std::uint32_t>(sizeof(Constraint))};
 #undef LAWGEN_JIT_AT
 }
 
 inline constexpr TableLayout kTableLayout =
-    table_layout<LAWGEN_JIT_NAMESPACE::PlantInfo, LAWGEN_JIT_NAMESPACE::LawInfo, LAWGEN_JIT_NAMESPACE::ParamConstraint>();
+    table_layout<LAWGEN_JIT_NAMESPACE::PlantInfo, LAWGEN_JIT_NAMESPACE::LawInfo, LAWGEN_JIT_NAMESPACE::DesignMapInfo,
+                 LAWGEN_JIT_NAMESPACE::ParamConstraint>();
 
-// What the entry point returns. abi_version comes first and stays first, so that a record of any
-// version can be told apart before the rest is read.
+// What the entry point returns: the registry's three lists (registry.hpp's kPlants, kLaws and
+// kDesignMaps). abi_version comes first and stays first, so that a record of any version can be
+// told apart before the rest is read.
 struct PluginRecord {
   std::uint32_t abi_version;
   TableLayout layout;
   const char* fingerprint;  // the cache key the loader compiled the plugin for
-  std::size_t count;
+  std::size_t num_plants;
+  const LAWGEN_JIT_NAMESPACE::PlantInfo* const* plants;
+  std::size_t num_laws;
   const LAWGEN_JIT_NAMESPACE::LawInfo* const* laws;
+  std::size_t num_design_maps;
+  const LAWGEN_JIT_NAMESPACE::DesignMapInfo* const* design_maps;
 };
 
 using PluginEntryFn = const PluginRecord* (*)();

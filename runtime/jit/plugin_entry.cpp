@@ -16,9 +16,11 @@
 #endif
 
 extern "C" __attribute__((visibility("default"))) const lawgen_jit::PluginRecord* lawgen_plugin_entry() {
-  static constexpr lawgen_jit::PluginRecord record{lawgen_jit::kAbiVersion, lawgen_jit::kTableLayout,
-                                                   LAWGEN_PLUGIN_FINGERPRINT, LAWGEN_JIT_NAMESPACE::kLaws.size(),
-                                                   LAWGEN_JIT_NAMESPACE::kLaws.data()};
+  namespace gen = LAWGEN_JIT_NAMESPACE;
+  static constexpr lawgen_jit::PluginRecord record{
+      lawgen_jit::kAbiVersion, lawgen_jit::kTableLayout, LAWGEN_PLUGIN_FINGERPRINT,
+      gen::kPlants.size(),     gen::kPlants.data(),      gen::kLaws.size(),
+      gen::kLaws.data(),       gen::kDesignMaps.size(),  gen::kDesignMaps.data()};
   return &record;
 }
 

@@ -164,7 +164,7 @@ LawList load_spec_laws(const CommandLine& cl, const char* argv0, std::string& no
   options.resources = lawgen_jit::find_jit_resources(lawsim::executable_path(argv0), LAWGEN_JIT_LAWGEN_FROM_BUILD,
                                                      LAWGEN_JIT_SOURCE_FROM_BUILD);
   const auto start = std::chrono::steady_clock::now();
-  lawgen_jit::LoadedLaws loaded;
+  lawgen_jit::LoadedRegistry loaded;
   try {
     loaded = lawgen_jit::load_spec(options);
   } catch (const lawgen_jit::JitError& e) {

@@ -126,6 +126,7 @@ TEST_F(Install, HoldsEveryFileAUserNeeds) {
     for (const auto& file : files_under(kSource / "runtime" / folder))
       if (file != "resource_path.hpp")  // the tools' own lookup, no use to a user
         expected.insert("include/lawgen/" + std::string(folder) + "/" + file);
+  for (const char* file : {"plugin_entry.cpp", "plugin_abi.hpp"}) expected.insert("share/lawgen/jit/" + std::string(file));
   for (const auto& file : files_under(kSource / "templates")) expected.insert("share/lawgen/templates/" + file);
   for (const auto& file : files_under(kSource / "examples")) expected.insert("share/lawgen/examples/" + file);
 
@@ -183,6 +184,23 @@ TEST_F(Install, ToolsUseTheirOwnPrefixWhereverItIs) {
           (moved / "share" / "lawgen" / "examples" / "quadrotor" / "quadrotor.toml").string(), "--out", out.string()});
   EXPECT_NE(read_file(out / "quadrotor" / "laws" / "flat_bs.hpp").find(marker), std::string::npos);
   EXPECT_EQ(read_file(prefix_ / "share" / "lawgen" / "templates" / "banner.mustache").find(marker), std::string::npos);
+}
+
+// The installed lawsim, its prefix moved elsewhere, simulates a law its registry lacks straight
+// from the installed example spec: it runs the prefix's lawgen and compiles the prefix's plugin
+// sources (lawsim --spec), naming nothing of this tree.
+TEST_F(Install, TheInstalledLawsimSimulatesALawFromASpec) {
+  const fs::path moved = root_ / "moved-for-spec";
+  fs::copy(prefix_, moved, fs::copy_options::recursive);
+  const Result r = run_ok({(moved / "bin" / "lawsim").string(), "--spec",
+                           (moved / "share" / "lawgen" / "examples" / "quadrotor" / "quadrotor.toml").string(), "--law",
+                           "quadrotor.flat_bs", "--ic", "1,0,0.5,0,0.2,0", "--t-end", "40", "--json", "--cache-dir",
+                           (root_ / "spec-cache").string()});
+  EXPECT_EQ(r.err.rfind("lawsim: compiled " + (moved / "share").string(), 0), 0u) << r.err;
+  expect_no_tree_paths(r.err, "lawsim --spec");
+  const testjson::Value doc = testjson::parse(r.out);
+  EXPECT_EQ(doc["verdict"]["class"].string, "converged") << r.out;
+  EXPECT_TRUE(doc["summary"]["settled"].boolean) << r.out;
 }
 
 // A lawgen copied away from any resources says where it looked and writes nothing.
