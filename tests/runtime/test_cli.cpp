@@ -106,7 +106,7 @@ TEST_F(LawsimCli, HelpDocumentsOptionsAndTheParameterConvention) {
                            "--list-laws", "--h", "--rtol", "--atol", "--output-dt", "plant.NAME=VALUE",
                            "law.NAME=VALUE", "followed by the law's own", "sampled:HZ", "Exit status", "--version",
                            "declares", "positive", "nonzero", "step_size_too_small", "step_limit", "1 it ended early",
-                           "100000 rows"}) {
+                           "100000 rows", "--spec", "--cache-dir", "--lawgen", "Laws from a spec"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }

@@ -176,12 +176,6 @@ TEST_F(LawsimSpec, ABuiltInLawLoadedFromItsSpecGivesTheBuiltInNumbers) {
   const testjson::Value doc = testjson::parse(loaded.out);
   EXPECT_TRUE(doc["summary"]["settled"].boolean) << loaded.out;
   EXPECT_GT(doc["summary"]["max_abs_state"]["x"].number, 0.4) << "the run did not start off the equilibrium";
-
-  // The spec's laws are the registry's, in its order.
-  const Result listed = lawsim({"--spec", spec.string(), "--cache-dir", shared_cache_.string(), "--list-laws"});
-  EXPECT_EQ(listed.exit_code, 0) << listed.err;
-  EXPECT_EQ(listed.out, lawsim({"--list-laws"}).out);
-  EXPECT_NE(listed.err.find("lawsim: cached"), std::string::npos) << listed.err;
 }
 
 TEST_F(LawsimSpec, TheQuadrotorRunsOnALawsimWithoutItInItsRegistry) {
@@ -191,6 +185,14 @@ TEST_F(LawsimSpec, TheQuadrotorRunsOnALawsimWithoutItInItsRegistry) {
   expect_quadrotor_settled(r);
   EXPECT_EQ(lines_of(r.err).size(), 1u) << r.err;
   EXPECT_NE(r.err.find(spec.string()), std::string::npos) << r.err;
+
+  // --list-laws lists the spec's laws, and only those.
+  const Result listed = lawsim({"--spec", spec.string(), "--cache-dir", shared_cache_.string(), "--list-laws"});
+  EXPECT_EQ(listed.exit_code, 0) << listed.err;
+  const auto lines = lines_of(listed.out);
+  ASSERT_EQ(lines.size(), 1u) << listed.out;
+  EXPECT_EQ(lines[0].rfind("quadrotor.flat_bs  quadrotor  6 states, 2 inputs, ", 0), 0u) << lines[0];
+  EXPECT_NE(listed.err.find("lawsim: cached"), std::string::npos) << listed.err;
 }
 
 // A second run with the same inputs loads the cached plugin; a changed spec or recipe is compiled
