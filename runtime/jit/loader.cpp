@@ -1,6 +1,7 @@
 #include "jit/loader.hpp"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -82,11 +83,15 @@ fs::path prepare_cache(const fs::path& dir) {
   return dir;
 }
 
+constexpr const char* kScratchPrefix = ".build-";
+// A scratch folder older than this was left by a process that was killed: no compile takes a day.
+constexpr auto kStaleScratchAge = std::chrono::hours(24);
+
 // A folder of this process's own inside the cache (mkdtemp, 0700), removed unless kept.
 class Scratch {
  public:
   explicit Scratch(const fs::path& cache) {
-    std::string pattern = (cache / ".build-XXXXXX").string();
+    std::string pattern = (cache / (std::string(kScratchPrefix) + "XXXXXX")).string();
     if (::mkdtemp(pattern.data()) == nullptr)
       fail("--cache-dir: cannot create a folder in '{}': {}", cache.string(), std::strerror(errno));
     path_ = pattern;
@@ -103,6 +108,22 @@ class Scratch {
  private:
   fs::path path_;
 };
+
+// Removes the scratch folders of killed processes from `cache`: the user's own folders named as
+// Scratch names them and older than kStaleScratchAge.
+void remove_stale_scratch(const fs::path& cache) {
+  std::error_code ec;
+  const auto now = fs::file_time_type::clock::now();
+  for (const auto& entry : fs::directory_iterator(cache, ec)) {
+    struct stat info {};
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(kScratchPrefix, 0) != 0 || ::lstat(entry.path().c_str(), &info) != 0 || !S_ISDIR(info.st_mode) ||
+        info.st_uid != ::geteuid())
+      continue;
+    const auto modified = fs::last_write_time(entry.path(), ec);
+    if (!ec && now - modified > kStaleScratchAge) fs::remove_all(entry.path(), ec);
+  }
+}
 
 // Runs `program` with its output in `scratch`; returns its exit status and stderr.
 std::pair<int, std::string> run_captured(const fs::path& program, const std::vector<std::string>& args,
@@ -312,6 +333,7 @@ LoadedRegistry load_spec(const LoadOptions& options) {
   const Compiler cxx = find_compiler();
   const fs::path cache = prepare_cache(fs::absolute(options.cache_dir.empty() ? default_cache_dir() : options.cache_dir));
 
+  remove_stale_scratch(cache);
   Scratch scratch(cache);
   const fs::path generated = scratch.path() / kGeneratedFolder;
   generate(lawgen, spec, generated, scratch.path());

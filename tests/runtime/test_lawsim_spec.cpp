@@ -196,7 +196,7 @@ TEST_F(LawsimSpec, TheQuadrotorRunsOnALawsimWithoutItInItsRegistry) {
 }
 
 // A second run with the same inputs loads the cached plugin; a changed spec or recipe is compiled
-// into a new entry, whose laws have the change.
+// into a new entry, whose laws have the change; what killed lawsims left behind is cleaned up.
 TEST_F(LawsimSpec, ASecondRunIsCachedAndAChangedSpecOrRecipeRecompiles) {
   const fs::path spec = copy_quadrotor(dir_ / "quadrotor");
   const fs::path cache = dir_ / "cache";
@@ -233,6 +233,14 @@ TEST_F(LawsimSpec, ASecondRunIsCachedAndAChangedSpecOrRecipeRecompiles) {
   EXPECT_EQ(rerecipe.err.rfind("lawsim: compiled", 0), 0u) << rerecipe.err;
   EXPECT_NE(rerecipe.out, respecified.out);
   EXPECT_EQ(entries_of(cache).size(), 3u);
+
+  // The scratch folder of a lawsim killed a day ago goes; a running one's stays.
+  fs::create_directory(cache / ".build-killed");
+  fs::last_write_time(cache / ".build-killed", fs::file_time_type::clock::now() - std::chrono::hours(25));
+  fs::create_directory(cache / ".build-running");
+  EXPECT_EQ(lawsim(args).exit_code, 0);
+  EXPECT_FALSE(fs::exists(cache / ".build-killed"));
+  EXPECT_TRUE(fs::exists(cache / ".build-running"));
 }
 
 // Without --cache-dir: $XDG_CACHE_HOME/lawgen when that is absolute, else ~/.cache/lawgen, each
