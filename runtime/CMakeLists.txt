@@ -42,19 +42,19 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
   find_package(Threads REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)  # reads lawgen's derivation.json
   add_library(lawrun_lib STATIC
-    lawrun/scenario.cpp
-    lawrun/scenario_parse.cpp
-    lawrun/scenario_region.cpp
-    lawrun/metrics.cpp
-    lawrun/runner.cpp
-    lawrun/region.cpp
-    lawrun/derivation_summary.cpp
-    lawrun/report.cpp
-    lawrun/report_json.cpp
-    lawrun/report_robustness.cpp
-    lawrun/report_region.cpp
-    lawrun/plots.cpp
-    lawrun/output_folder.cpp)
+    lawrun/scenario/scenario.cpp
+    lawrun/scenario/scenario_parse.cpp
+    lawrun/scenario/scenario_region.cpp
+    lawrun/running/metrics.cpp
+    lawrun/running/runner.cpp
+    lawrun/running/region.cpp
+    lawrun/report/derivation_summary.cpp
+    lawrun/report/report.cpp
+    lawrun/report/report_json.cpp
+    lawrun/report/report_robustness.cpp
+    lawrun/report/report_region.cpp
+    lawrun/plots/plots.cpp
+    lawrun/output/output_folder.cpp)
   target_include_directories(lawrun_lib PUBLIC ${LAWGEN_GENERATED_DIR})
   target_link_libraries(lawrun_lib
     PUBLIC lawsim_core

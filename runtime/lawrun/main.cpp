@@ -23,12 +23,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "lawrun/limits.hpp"
-#include "lawrun/output_folder.hpp"
-#include "lawrun/plots.hpp"
-#include "lawrun/report.hpp"
-#include "lawrun/runner.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/limits.hpp"
+#include "lawrun/output/output_folder.hpp"
+#include "lawrun/plots/plots.hpp"
+#include "lawrun/report/report.hpp"
+#include "lawrun/running/runner.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "output/resource_path.hpp"
 #include "registry.hpp"
 

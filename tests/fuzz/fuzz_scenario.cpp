@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "lawrun_registry.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

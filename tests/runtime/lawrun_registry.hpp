@@ -1,7 +1,7 @@
 // The generated registry as lawrun sees it, for lawrun's tests: they run the real laws.
 #pragma once
 
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "registry.hpp"
 
 namespace lawrun_test {

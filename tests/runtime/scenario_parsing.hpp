@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "lawrun_registry.hpp"
 
 namespace lawrun_test {

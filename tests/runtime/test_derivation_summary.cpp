@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "derivation_fixture.hpp"
-#include "lawrun/derivation_summary.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/report/derivation_summary.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "output/markdown.hpp"
 #include "subprocess.hpp"
 

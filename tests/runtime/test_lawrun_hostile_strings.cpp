@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "lawrun/plots.hpp"
+#include "lawrun/plots/plots.hpp"
 #include "derivation_fixture.hpp"
 #include "subprocess.hpp"
 

@@ -1,6 +1,6 @@
 // The behaviour of the real generated laws that lawrun's report states, from the thesis' initial
 // conditions: what converges, diverges or fails, with the reason in each test's name. The
-// assertions are verdicts (lawrun/metrics.hpp), not points of a trajectory, and hold at every
+// assertions are verdicts (lawrun/running/metrics.hpp), not points of a trajectory, and hold at every
 // point of the eps and g sweep where the law depends on them.
 
 #include <string>
@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "lawrun/runner.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/running/runner.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "lawrun_registry.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
 // lawrun's metrics on synthetic trajectories whose answers follow from the definitions in
-// lawrun/metrics.hpp (the verdicts are the runtime's: test_run_class.cpp).
+// lawrun/running/metrics.hpp (the verdicts are the runtime's: test_run_class.cpp).
 
 #include <cmath>
 #include <limits>
@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "lawrun/metrics.hpp"
+#include "lawrun/running/metrics.hpp"
 #include "simulation/run_class.hpp"
 
 namespace {

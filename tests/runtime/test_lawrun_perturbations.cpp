@@ -10,8 +10,8 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "lawrun/runner.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/running/runner.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "lawrun_registry.hpp"
 #include "scenario_parsing.hpp"
 #include "simulation/closed_loop.hpp"

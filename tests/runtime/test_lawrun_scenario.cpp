@@ -8,9 +8,9 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "lawrun/region.hpp"
-#include "lawrun/runner.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/running/region.hpp"
+#include "lawrun/running/runner.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "lawrun_registry.hpp"
 #include "scenario_parsing.hpp"
 

@@ -1,4 +1,4 @@
-#include "lawrun/output_folder.hpp"
+#include "lawrun/output/output_folder.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -11,7 +11,7 @@
 
 #include <fmt/format.h>
 
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/scenario.hpp"
 
 namespace lawrun {
 

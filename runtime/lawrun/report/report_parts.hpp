@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "lawrun/report.hpp"
+#include "lawrun/report/report.hpp"
 #include "output/json.hpp"
 #include "output/markdown.hpp"
 

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "lawrun/runner.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/running/runner.hpp"
+#include "lawrun/scenario/scenario.hpp"
 
 namespace lawrun {
 

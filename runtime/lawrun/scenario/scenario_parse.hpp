@@ -15,8 +15,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "lawrun/limits.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/limits.hpp"
+#include "lawrun/scenario/scenario.hpp"
 
 namespace lawrun {
 

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "lawrun/scenario_parse.hpp"
+#include "lawrun/scenario/scenario_parse.hpp"
 
 namespace lawrun {
 

@@ -1,4 +1,4 @@
-#include "lawrun/runner.hpp"
+#include "lawrun/running/runner.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,11 +1,11 @@
-#include "lawrun/derivation_summary.hpp"
+#include "lawrun/report/derivation_summary.hpp"
 
 #include <algorithm>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "output/derivation_format.hpp"
 
 namespace lawrun {

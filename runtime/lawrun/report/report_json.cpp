@@ -2,7 +2,7 @@
 // robustness comparison and the regions of attraction.
 #include <filesystem>
 
-#include "lawrun/report_parts.hpp"
+#include "lawrun/report/report_parts.hpp"
 #include "output/summary_json.hpp"
 
 namespace lawrun {

@@ -1,4 +1,4 @@
-#include "lawrun/scenario_parse.hpp"
+#include "lawrun/scenario/scenario_parse.hpp"
 
 #include <cstdlib>
 

@@ -1,4 +1,4 @@
-#include "lawrun/scenario.hpp"
+#include "lawrun/scenario/scenario.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "lawrun/scenario_parse.hpp"
+#include "lawrun/scenario/scenario_parse.hpp"
 #include "output/csv.hpp"
 
 namespace lawrun {

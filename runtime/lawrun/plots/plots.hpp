@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "lawrun/report.hpp"
+#include "lawrun/report/report.hpp"
 
 namespace lawrun {
 

@@ -1,4 +1,4 @@
-#include "lawrun/region.hpp"
+#include "lawrun/running/region.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "lawrun/report.hpp"
+#include "lawrun/report/report.hpp"
 
 namespace lawrun {
 

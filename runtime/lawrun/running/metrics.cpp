@@ -1,4 +1,4 @@
-#include "lawrun/metrics.hpp"
+#include "lawrun/running/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "lawrun/plots.hpp"
+#include "lawrun/plots/plots.hpp"
 
 #include <algorithm>
 #include <cerrno>

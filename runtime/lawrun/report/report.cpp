@@ -1,4 +1,4 @@
-#include "lawrun/report.hpp"
+#include "lawrun/report/report.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -11,7 +11,7 @@
 
 #include <fmt/format.h>
 
-#include "lawrun/report_parts.hpp"
+#include "lawrun/report/report_parts.hpp"
 #include "output/atomic_file.hpp"
 
 namespace lawrun {

@@ -28,8 +28,8 @@
 
 #include <Eigen/Core>
 
-#include "lawrun/metrics.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/running/metrics.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "simulation/simulate.hpp"
 #include "simulation/summary.hpp"
 

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "lawrun/derivation_summary.hpp"
-#include "lawrun/region.hpp"
-#include "lawrun/runner.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/report/derivation_summary.hpp"
+#include "lawrun/running/region.hpp"
+#include "lawrun/running/runner.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "output/json.hpp"
 
 namespace lawrun {

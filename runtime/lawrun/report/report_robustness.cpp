@@ -4,7 +4,7 @@
 // across.
 #include <iterator>
 
-#include "lawrun/report_parts.hpp"
+#include "lawrun/report/report_parts.hpp"
 
 namespace lawrun {
 

@@ -2,7 +2,7 @@
 // how many grid points converged, and the picture.
 #include <iterator>
 
-#include "lawrun/report_parts.hpp"
+#include "lawrun/report/report_parts.hpp"
 
 namespace lawrun {
 
