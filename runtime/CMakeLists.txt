@@ -48,6 +48,7 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
     lawrun/running/metrics.cpp
     lawrun/running/runner.cpp
     lawrun/running/region.cpp
+    lawrun/running/progress.cpp
     lawrun/report/derivation_summary.cpp
     lawrun/report/report.cpp
     lawrun/report/report_json.cpp

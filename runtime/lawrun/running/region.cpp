@@ -56,14 +56,19 @@ std::vector<RegionJob> plan_regions(const ScenarioFile& file, const Registry& re
   return jobs;
 }
 
-RegionResult run_region(const RegionJob& job, int jobs) {
+RegionCell run_region_start(const RegionJob& job, std::size_t start) {
+  const RunOutcome o = execute(job.requests[start], nullptr);
+  const lawsim::RunClass verdict = o.verdict.run_class;
+  const bool at_rest = verdict == lawsim::RunClass::kConverged || verdict == lawsim::RunClass::kConvergedAfterRoll;
+  return {verdict, at_rest ? o.verdict.time : std::nullopt, o.max_abs_roll, o.roll_left_band};
+}
+
+RegionResult run_region(const RegionJob& job, int jobs, Progress* progress) {
   RegionResult result;
   result.cells.resize(job.requests.size());
   parallel_for(job.requests.size(), jobs, [&](std::size_t i) {
-    const RunOutcome o = execute(job.requests[i], nullptr);
-    const lawsim::RunClass verdict = o.verdict.run_class;
-    const bool at_rest = verdict == lawsim::RunClass::kConverged || verdict == lawsim::RunClass::kConvergedAfterRoll;
-    result.cells[i] = {verdict, at_rest ? o.verdict.time : std::nullopt, o.max_abs_roll, o.roll_left_band};
+    result.cells[i] = run_region_start(job, i);
+    if (progress != nullptr) progress->advance();
   });
   return result;
 }

@@ -52,8 +52,11 @@ struct RegionResult {
 // maps disagree at a start (so that nothing has been written yet).
 std::vector<RegionJob> plan_regions(const ScenarioFile& file, const Registry& registry);
 
-// Runs every start of the job, `jobs` at a time.
-RegionResult run_region(const RegionJob& job, int jobs);
+// The verdict of the job's start `start`.
+RegionCell run_region_start(const RegionJob& job, std::size_t start);
+
+// Runs every start of the job, `jobs` at a time, advancing `progress` (if any) by one per start.
+RegionResult run_region(const RegionJob& job, int jobs, Progress* progress = nullptr);
 
 // The CSV header: the three grid states with "0" appended (x0, y0, theta0), verdict,
 // settling_time (empty unless converged), max_abs_<roll state>.

@@ -278,16 +278,26 @@ void parallel_for(std::size_t count, int jobs, const std::function<void(std::siz
   }
 }
 
-std::vector<RunOutcome> execute_all(const std::vector<PlannedRun>& runs, const std::string& out_dir, int jobs) {
+std::vector<RunOutcome> execute_selected(const std::vector<PlannedRun>& runs, const std::vector<std::size_t>& selected,
+                                         const std::string& out_dir, int jobs, Progress* progress) {
   namespace fs = std::filesystem;
-  for (const auto& run : runs) fs::create_directories(fs::path(out_dir) / fs::path(run.stem).parent_path());
-  std::vector<RunOutcome> outcomes(runs.size());
-  parallel_for(runs.size(), jobs, [&](std::size_t i) {
-    lawsim::AtomicFile csv((fs::path(out_dir) / (runs[i].stem + ".csv")).string());
-    outcomes[i] = execute(runs[i].request, csv.stream());
+  for (const auto i : selected) fs::create_directories(fs::path(out_dir) / fs::path(runs[i].stem).parent_path());
+  std::vector<RunOutcome> outcomes(selected.size());
+  parallel_for(selected.size(), jobs, [&](std::size_t k) {
+    const PlannedRun& run = runs[selected[k]];
+    lawsim::AtomicFile csv((fs::path(out_dir) / (run.stem + ".csv")).string());
+    outcomes[k] = execute(run.request, csv.stream());
     csv.commit();
+    if (progress != nullptr) progress->advance();
   });
   return outcomes;
+}
+
+std::vector<RunOutcome> execute_all(const std::vector<PlannedRun>& runs, const std::string& out_dir, int jobs,
+                                    Progress* progress) {
+  std::vector<std::size_t> all(runs.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return execute_selected(runs, all, out_dir, jobs, progress);
 }
 
 }  // namespace lawrun

@@ -29,6 +29,7 @@
 #include <Eigen/Core>
 
 #include "lawrun/running/metrics.hpp"
+#include "lawrun/running/progress.hpp"
 #include "lawrun/scenario/scenario.hpp"
 #include "simulation/simulate.hpp"
 #include "simulation/summary.hpp"
@@ -135,8 +136,13 @@ std::vector<PlannedRun> plan_runs(const ScenarioFile& file, const Registry& regi
 // after all have ended.
 void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& work);
 
-// Runs them all, `jobs` at a time, writing out_dir/<stem>.csv for each (folders are created).
-// The outcomes are in the order of `runs`. Rethrows the first failure (I/O) after all have ended.
-std::vector<RunOutcome> execute_all(const std::vector<PlannedRun>& runs, const std::string& out_dir, int jobs);
+// Runs runs[i] for each i of `selected`, `jobs` at a time, writing out_dir/<stem>.csv for each
+// (folders are created) and advancing `progress` (if any) by one per run. The outcomes are parallel
+// to `selected`. Rethrows the first failure (I/O) after all have ended.
+std::vector<RunOutcome> execute_selected(const std::vector<PlannedRun>& runs, const std::vector<std::size_t>& selected,
+                                         const std::string& out_dir, int jobs, Progress* progress = nullptr);
+// The same for every run; the outcomes are in the order of `runs`.
+std::vector<RunOutcome> execute_all(const std::vector<PlannedRun>& runs, const std::string& out_dir, int jobs,
+                                    Progress* progress = nullptr);
 
 }  // namespace lawrun
