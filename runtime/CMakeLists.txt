@@ -49,6 +49,7 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
     lawrun/running/runner.cpp
     lawrun/running/region.cpp
     lawrun/running/progress.cpp
+    lawrun/shards/shard.cpp
     lawrun/report/derivation_summary.cpp
     lawrun/report/report.cpp
     lawrun/report/report_json.cpp

@@ -53,6 +53,16 @@ if(TARGET lawrun)
   add_dependencies(lawrun_cli_tests lawrun)
   lawgen_discover_tests(lawrun_cli_tests LABELS cli)
 
+  # Shards and merge, GNU parallel, progress and --version: the shipped lawrun on a 20-simulation
+  # file, each test a few seconds (the byte-for-byte one draws its figures: ~10 s).
+  add_executable(lawrun_shard_tests test_lawrun_shards.cpp test_lawrun_progress.cpp)
+  target_link_libraries(lawrun_shard_tests PRIVATE lawrun_lib GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(lawrun_shard_tests PRIVATE LAWRUN_EXE="$<TARGET_FILE:lawrun>"
+                                                        LAWGEN_VERSION="${PROJECT_VERSION}")
+  add_dependencies(lawrun_shard_tests lawrun)
+  lawgen_discover_tests(lawrun_shard_tests FILTER "LawrunShards.*" LABELS cli)
+  lawgen_discover_tests(lawrun_shard_tests FILTER "ProgressTest.*" LABELS cli quick)
+
   # The real lawrun on the bad-input corpus and on hostile strings: each case bounded in time and
   # memory, and checked to leave the output folder as it was.
   add_executable(lawrun_safety_tests test_lawrun_bad_input.cpp test_lawrun_hostile_strings.cpp

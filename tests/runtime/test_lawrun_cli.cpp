@@ -231,6 +231,49 @@ TEST_F(LawrunCli, WithoutGnuplotEverythingButThePlotsIsWritten) {
   EXPECT_NE(r.out.find("conv@9.53"), std::string::npos) << r.out;
 }
 
+// Issue #11's "done when": a scenario file of one's own, outside the repository, with neither
+// `design` nor `figures`, run from another folder by relative paths; it needs no derivation report
+// (the one given does not exist) and gets no thesis sections.
+TEST_F(LawrunCli, AScenarioWithoutDesignRunsFromAnotherFolderWithoutADerivationReport) {
+  fs::create_directories(dir_ / "mine");
+  fs::create_directories(dir_ / "elsewhere");
+  std::string own = replaced(kGoodScenario, "figures = \"4.16-4.17\"\n", "");
+  own = replaced(own, "design = \"3.3\"\n", "");
+  write_file(dir_ / "mine" / "own.toml", own);
+  const Result r = testproc::run({"/usr/bin/env", "-C", (dir_ / "elsewhere").string(), LAWRUN_EXE, "../mine/own.toml",
+                                  "--out", "result", "--no-plots", "--derivation", "/nonexistent/derivation.json"},
+                                 dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path result = dir_ / "elsewhere" / "result";
+  const std::string report = read_file(result / "report.md");
+  EXPECT_EQ(report.rfind("# Simulation runs\n", 0), 0u) << report;
+  EXPECT_EQ(report.find("thesis'"), std::string::npos) << report;
+  EXPECT_EQ(report.find("thesis figs."), std::string::npos) << report;
+  EXPECT_EQ(report.find("derivation report"), std::string::npos) << report;
+  EXPECT_NE(report.find("## Scenarios\n\n### `bs`: backstepping\n"), std::string::npos) << report;
+  const auto summary = testjson::parse(read_file(result / "summary.json"));
+  EXPECT_TRUE(summary["derivation_report"].is_null());
+  EXPECT_EQ(summary["scenario_file"].string, "../mine/own.toml");
+  ASSERT_EQ(summary["runs"].items.size(), 1u);
+  EXPECT_TRUE(summary["runs"].items[0]["design"].is_null());
+  EXPECT_TRUE(summary["runs"].items[0]["figures"].is_null());
+  EXPECT_EQ(summary["runs"].items[0]["verdict"]["class"].string, "converged");
+}
+
+// With plots: the default templates are found relative to lawrun, not to the current folder.
+TEST_F(LawrunCli, AScenarioWithoutFiguresIsPlottedFromAnotherFolder) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  write_file(scenarios(), replaced(kGoodScenario, "figures = \"4.16-4.17\"\n", ""));
+  const Result r = testproc::run({"/usr/bin/env", "-C", "/", LAWRUN_EXE, scenarios().string(), "--out",
+                                  out().string(), "--derivation", derivation().string()},
+                                 dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string script = read_file(out() / "plots" / "bs_nominal.gp");
+  EXPECT_NE(script.find("'bs, "), std::string::npos) << script;
+  EXPECT_EQ(script.find("thesis figs."), std::string::npos) << script;
+  EXPECT_TRUE(fs::exists(out() / "plots" / "bs_nominal_states.png"));
+}
+
 TEST_F(LawrunCli, WithGnuplotTheRegionPictureIsWritten) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
   write_file(scenarios(), std::string(kGoodScenario) + kRegion);

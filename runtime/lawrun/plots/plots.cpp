@@ -238,7 +238,8 @@ mstch::map figure_node(const Figure& figure, const Scenario& scenario, const Swe
   const auto fraction = [](int pixels, int of) { return fmt::format("{:.4f}", static_cast<double>(pixels) / of); };
   return mstch::map{
       {"output", image},
-      {"title", fmt::format("{} (thesis figs. {}), {}: {} — {}, {} runs", scenario.name, scenario.figures,
+      {"title", fmt::format("{}{}, {}: {} — {}, {} runs", scenario.name,
+                            scenario.figures ? fmt::format(" (thesis figs. {})", *scenario.figures) : "",
                             figure.title, scenario.title, point.text(), scenario.plot_method.label())},
       {"rows", std::to_string(rows)},
       {"columns", std::to_string(columns)},

@@ -117,16 +117,20 @@ void write_how(std::string& md, const ReportInput& in) {
   for (const auto* plant : plants) {
     fmt::format_to(out, " `{}` ({}): {}.", plant->name, model_of(*in.registry, *plant), md_text(plant->title));
   }
-  fmt::format_to(out,
-                 " A law named `<plant>.<law>` runs on that plant; the thesis designs its FOSMC and backstepping "
-                 "laws on the design model and claims them for the aircraft, so both are run.\n");
+  // The thesis' sentences only where the file reproduces the thesis (its scenarios name designs).
+  const bool thesis = file.names_designs();
+  fmt::format_to(out, " A law named `<plant>.<law>` runs on that plant{}.\n",
+                 thesis ? "; the thesis designs its FOSMC and backstepping laws on the design model and claims them "
+                          "for the aircraft, so both are run"
+                        : "");
   fmt::format_to(out,
                  "- **Initial conditions.** Each scenario gives its initial condition in the coordinates of one "
-                 "plant (the figure captions' (x1(0), ..., x6(0)) are the states of the design the figures "
-                 "belong to). A run on another plant starts from its image under the generated design map "
+                 "plant{}. A run on another plant starts from its image under the generated design map "
                  "(`plant_state_from_design` or `design_state_from_plant` of a `DesignMapInfo`), evaluated with "
                  "the true plant's parameters at that sweep point; where several maps connect the two plants, "
-                 "lawrun checks that they agree. Each run's JSON file records its `initial_state`.\n");
+                 "lawrun checks that they agree. Each run's JSON file records its `initial_state`.\n",
+                 thesis ? " (the figure captions' (x1(0), ..., x6(0)) are the states of the design the figures belong to)"
+                        : "");
 
   std::vector<std::string> axes;
   for (const auto& axis : file.sweep) {
@@ -218,7 +222,8 @@ void write_table(std::string& md, const ReportInput& in, const Scenario& scenari
 
 void write_scenario(std::string& md, const ReportInput& in, const Scenario& scenario) {
   auto out = std::back_inserter(md);
-  fmt::format_to(out, "### `{}`: {} (thesis figs. {})\n\n", scenario.name, md_text(scenario.title), md_text(scenario.figures));
+  fmt::format_to(out, "### `{}`: {}{}\n\n", scenario.name, md_text(scenario.title),
+                 scenario.figures ? fmt::format(" (thesis figs. {})", md_text(*scenario.figures)) : "");
   std::vector<std::string> ic;
   for (const double v : scenario.ic) ic.push_back(num(v));
   fmt::format_to(out, "Initial condition, in the coordinates of `{}` ({}): ({}). Duration {} s.", scenario.ic_plant->name,
@@ -353,18 +358,32 @@ void write_text_file(const std::string& path, const std::string& text) {
 std::string report_markdown(const ReportInput& in) {
   std::string md;
   auto out = std::back_inserter(md);
-  fmt::format_to(out, "# The thesis' simulations, rerun: design models and the true aircraft\n\n");
+  // A file whose scenarios name no thesis design gets neither the thesis' title nor its sections.
+  const bool thesis = in.file->names_designs();
+  fmt::format_to(out, "# {}\n\n",
+                 thesis ? "The thesis' simulations, rerun: design models and the true aircraft" : "Simulation runs");
   fmt::format_to(out,
                  "Written by lawrun from `{}`: {} runs. Every verdict in this report is measured from those runs "
-                 "(trajectories and JSON summaries under `runs/`, all of them in `summary.json`); the reasons "
-                 "quoted per design are the summary of lawgen's derivation report, `{}`. The robustness "
+                 "(trajectories and JSON summaries under `runs/`, all of them in `summary.json`){}. The robustness "
                  "comparison and the regions of attraction, when the scenario file asks for them, close the "
                  "report.\n\n",
-                 in.file->path, in.runs->size(), in.derivation->path());
+                 in.file->path, in.runs->size(),
+                 thesis ? fmt::format("; the reasons quoted per design are the summary of lawgen's derivation "
+                                      "report, `{}`",
+                                      in.derivation->path())
+                        : "");
   write_how(md, in);
   std::vector<std::string> designs;
-  for (const auto& s : in.file->scenarios) append_unique(designs, s.design);
+  for (const auto& s : in.file->scenarios) {
+    if (s.design) append_unique(designs, *s.design);
+  }
   for (const auto& design : designs) write_design(md, in, design);
+  std::vector<const Scenario*> without_design;
+  for (const auto& s : in.file->scenarios) {
+    if (!s.design) without_design.push_back(&s);
+  }
+  if (!without_design.empty()) fmt::format_to(out, "## {}\n\n", thesis ? "Other scenarios" : "Scenarios");
+  for (const auto* s : without_design) write_scenario(md, in, *s);
   write_robustness(md, in);
   write_regions(md, in);
   return md;

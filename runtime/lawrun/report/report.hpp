@@ -37,7 +37,7 @@ struct PlotSet {
 struct ReportInput {
   const ScenarioFile* file = nullptr;
   const Registry* registry = nullptr;
-  const DerivationSummary* derivation = nullptr;
+  const DerivationSummary* derivation = nullptr;  // nullptr when no scenario names a design
   const std::vector<PlannedRun>* runs = nullptr;
   const std::vector<RunOutcome>* outcomes = nullptr;  // parallel to runs
   const std::vector<PlotSet>* plots = nullptr;

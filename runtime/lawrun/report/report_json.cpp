@@ -9,6 +9,18 @@ namespace lawrun {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+void optional_string(lawsim::JsonWriter& j, const std::optional<std::string>& text) {
+  if (text) {
+    j.string(*text);
+  } else {
+    j.null();
+  }
+}
+
+}  // namespace
+
 void write_run_json(lawsim::JsonWriter& j, const ReportInput& in, std::size_t i) {
   const PlannedRun& run = (*in.runs)[i];
   const RunOutcome& o = (*in.outcomes)[i];
@@ -18,8 +30,11 @@ void write_run_json(lawsim::JsonWriter& j, const ReportInput& in, std::size_t i)
   const auto inputs = names_of(plant.input_names, plant.num_inputs);
   j.begin_object();
   j.key("scenario").string(run.scenario->name);
-  j.key("figures").string(run.scenario->figures);
-  j.key("design").string(run.scenario->design);
+  // null when the scenario reproduces no thesis figure or design.
+  j.key("figures");
+  optional_string(j, run.scenario->figures);
+  j.key("design");
+  optional_string(j, run.scenario->design);
   j.key("law").string(law.name);
   j.key("plant").string(plant.name);
   j.key("model").string(model_of(*in.registry, plant));
@@ -97,7 +112,8 @@ void write_json_files(const ReportInput& in, const std::string& out_dir) {
   lawsim::JsonWriter all;
   all.begin_object();
   all.key("scenario_file").string(in.file->path);
-  all.key("derivation_report").string(in.derivation->path());
+  all.key("derivation_report");  // null when no scenario names a design, and none was read
+  optional_string(all, in.derivation ? std::optional<std::string>(in.derivation->path()) : std::nullopt);
   all.key("runs").begin_array();
   for (std::size_t i = 0; i < in.runs->size(); ++i) {
     lawsim::JsonWriter one;

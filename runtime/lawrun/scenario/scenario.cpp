@@ -19,7 +19,7 @@
 
 namespace lawrun {
 
-std::string read_input_file(const std::string& path, const std::string& what) {
+std::string read_input_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; regular files ignore it.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw InputError(fmt::format("{}: cannot read {}: {}", path, what, std::strerror(errno)));
@@ -31,11 +31,11 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   if (::fstat(fd, &info) != 0) fail(std::strerror(errno));
   // A folder, a device (/dev/zero, a terminal) or a pipe has no size to check, or none at all.
   if (!S_ISREG(info.st_mode)) fail("not a regular file");
-  if (static_cast<std::uintmax_t>(info.st_size) > limits::kMaxInputBytes) {
-    fail(fmt::format("{} bytes, more than the {} an input may have", info.st_size, limits::kMaxInputBytes));
+  if (static_cast<std::uintmax_t>(info.st_size) > max_bytes) {
+    fail(fmt::format("{} bytes, more than the {} an input may have", info.st_size, max_bytes));
   }
   // The file may grow while it is read: never more than the limit.
-  std::string text(limits::kMaxInputBytes + 1, '\0');
+  std::string text(static_cast<std::size_t>(info.st_size) + 1, '\0');
   std::size_t size = 0;
   while (size < text.size()) {
     const ssize_t got = ::read(fd, text.data() + size, text.size() - size);
@@ -43,8 +43,9 @@ std::string read_input_file(const std::string& path, const std::string& what) {
     if (got < 0) fail(std::strerror(errno));
     if (got == 0) break;
     size += static_cast<std::size_t>(got);
+    if (size == text.size() && size <= max_bytes) text.resize(std::min<std::uintmax_t>(2 * size, max_bytes + 1));
   }
-  if (size > limits::kMaxInputBytes) fail(fmt::format("more than the {} bytes an input may have", limits::kMaxInputBytes));
+  if (size > max_bytes) fail(fmt::format("more than the {} bytes an input may have", max_bytes));
   ::close(fd);
   text.resize(size);
   return text;
@@ -138,6 +139,10 @@ std::size_t Region::grid_size() const {
   std::size_t size = 1;
   for (const auto& axis : axes) size *= static_cast<std::size_t>(axis.count);
   return size;
+}
+
+bool ScenarioFile::names_designs() const {
+  return std::any_of(scenarios.begin(), scenarios.end(), [](const Scenario& s) { return s.design.has_value(); });
 }
 
 const PlantRoles& ScenarioFile::roles(const gen::PlantInfo& plant) const {
@@ -392,8 +397,8 @@ class Parser {
     for (const auto& other : file_.scenarios) taken.push_back(other.name);
     s.name = parse_name(t, taken, "scenario");
     s.title = t.string("title");
-    s.figures = t.string("figures");
-    s.design = t.string("design");
+    s.figures = t.optional_string("figures");
+    s.design = t.optional_string("design");
     s.notes = t.optional_string("notes").value_or("");
     s.ic_plant = &parse_ic_plant(t, registry_);
     s.ic = parse_ic(t, *s.ic_plant);

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "lawrun/scenario/limits.hpp"
 #include "law_table.hpp"
 #include "simulation/simulate.hpp"
 
@@ -31,8 +32,10 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The whole of an input file. Throws InputError "<path>: cannot read <what>".
-std::string read_input_file(const std::string& path, const std::string& what);
+// The whole of an input file, a regular file of at most `max_bytes`. Throws InputError "<path>:
+// cannot read <what>".
+std::string read_input_file(const std::string& path, const std::string& what,
+                            std::uintmax_t max_bytes = limits::kMaxInputBytes);
 
 // The plants, laws and design maps a scenario file may name: views of a generated registry's
 // lists, so that the tests can pass the real registry or a smaller one.
@@ -117,8 +120,9 @@ struct InputBiasSpec {
 struct Scenario {
   std::string name;     // [A-Za-z0-9_-]+, a folder name
   std::string title;
-  std::string figures;  // the thesis' figures it reproduces, e.g. "4.16-4.17"
-  std::string design;   // the thesis' section, e.g. "3.3"; keys the derivation report's summary
+  // Both optional: a scenario of one's own plant reproduces no figure and needs no derivation report.
+  std::optional<std::string> figures;  // the thesis' figures it reproduces, e.g. "4.16-4.17"
+  std::optional<std::string> design;   // the thesis' section, e.g. "3.3"; keys the derivation report's summary
   std::string notes;    // how the initial condition was read, what the thesis leaves open
   const gen::PlantInfo* ic_plant = nullptr;  // the plant in whose coordinates `ic` is given
   std::vector<double> ic;
@@ -193,6 +197,8 @@ struct ScenarioFile {
 
   // Every combination of the sweep's values, the first axis varying slowest.
   std::vector<SweepPoint> sweep_points() const;
+  // Whether some scenario names a design, whose derivation summary the report then quotes.
+  bool names_designs() const;
   // The roles of a plant that some scenario's or region's law runs on (parsing guarantees they
   // exist).
   const PlantRoles& roles(const gen::PlantInfo& plant) const;
