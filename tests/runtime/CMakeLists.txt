@@ -58,7 +58,8 @@ if(TARGET lawrun)
   add_executable(lawrun_shard_tests test_lawrun_shards.cpp test_lawrun_progress.cpp)
   target_link_libraries(lawrun_shard_tests PRIVATE lawrun_lib GTest::gtest_main lawgen_warnings)
   target_compile_definitions(lawrun_shard_tests PRIVATE LAWRUN_EXE="$<TARGET_FILE:lawrun>"
-                                                        LAWGEN_VERSION="${PROJECT_VERSION}")
+                                                        LAWGEN_VERSION="${PROJECT_VERSION}"
+                                                        LAWRUN_CLUSTER_SCRIPT="${LAWGEN_EXAMPLES_DIR}/cluster/lawrun-array.sbatch")
   add_dependencies(lawrun_shard_tests lawrun)
   lawgen_discover_tests(lawrun_shard_tests FILTER "LawrunShards.*" LABELS cli)
   lawgen_discover_tests(lawrun_shard_tests FILTER "ProgressTest.*" LABELS cli quick)

@@ -214,19 +214,21 @@ TEST_F(LawrunShards, ABadShardOptionIsRefused) {
   }
 }
 
-// examples/cluster's sweep, driven locally: GNU parallel runs the N shards as a Slurm array job
-// would (one process per shard, each with one thread), and the merge equals the single run.
-TEST_F(LawrunShards, ShardsRunThroughGnuParallelMergeToTheSingleRun) {
+// examples/cluster's array job script, driven locally: GNU parallel runs its N tasks as Slurm
+// would (the array variables set, one process per shard), and the merge equals the single run.
+TEST_F(LawrunShards, TheClusterScriptThroughGnuParallelMergesToTheSingleRun) {
   if (std::system("parallel --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel is not installed";
   ASSERT_EQ(run(scenarios(), dir_ / "whole", {"--no-plots"}).exit_code, 0);
-  const Result p = testproc::run({"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1", "-j", "2", LAWRUN_EXE,
-                                  scenarios().string(), "--derivation", (dir_ / "derivation.json").string(), "--jobs",
-                                  "1", "--quiet", "--shard", "{}/4", "--out", (dir_ / "shard{}").string(), ":::", "1",
-                                  "2", "3", "4"},
-                                 dir_);
+  const std::string task = std::string("SLURM_ARRAY_TASK_ID={} SLURM_ARRAY_TASK_COUNT=4 LAWRUN=") + LAWRUN_EXE +
+                           " bash " + LAWRUN_CLUSTER_SCRIPT + " " + scenarios().string() + " " +
+                           (dir_ / "sweep").string() + " --derivation " + (dir_ / "derivation.json").string();
+  const Result p = testproc::run(
+      {"/usr/bin/parallel", "--will-cite", "--halt", "now,fail=1", "-j", "2", task, ":::", "1", "2", "3", "4"}, dir_);
   ASSERT_EQ(p.exit_code, 0) << p.err;
-  const Result m = lawrun({"merge", (dir_ / "merged").string(), (dir_ / "shard1").string(), (dir_ / "shard2").string(),
-                           (dir_ / "shard3").string(), (dir_ / "shard4").string(), "--no-plots"});
+  EXPECT_EQ(p.err, "") << "--quiet: no progress in a batch log";
+  const fs::path shards = dir_ / "sweep.shards";
+  const Result m = lawrun({"merge", (dir_ / "merged").string(), (shards / "1").string(), (shards / "2").string(),
+                           (shards / "3").string(), (shards / "4").string(), "--no-plots"});
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(tree(dir_ / "merged"), tree(dir_ / "whole"));
 }
