@@ -1,6 +1,6 @@
 // lawrun --shard K/N and lawrun merge (issue #12, item 6), on the shipped lawrun: the merged
-// shards are the unsharded run byte for byte (every file but the PNG figures, which gnuplot
-// draws from the compared scripts); shards that are missing, given twice or cut from something
+// shards are the unsharded run byte for byte (every file, the plot scripts included; the PNG
+// figures, gnuplot's rendering of those scripts, are not drawn here); shards that are missing, given twice or cut from something
 // else are refused with one error line, exit status 2 and nothing written; and the same sweep
 // driven through GNU parallel, as a cluster's array job would, merges to the same output.
 // Progress on stderr in its non-terminal form, and --quiet.
@@ -64,8 +64,6 @@ laws = ["chain6.thesis_bs_derived"]
 )";
 constexpr int kSimulations = 20;
 
-bool have_gnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
-
 // Every regular file under `root` (hidden ones too) by relative path, with its contents; PNGs by
 // name only.
 std::map<std::string, std::string> tree(const fs::path& root) {
@@ -87,7 +85,6 @@ class LawrunShards : public ::testing::Test {
     write_file(scenarios(), kScenario);
     write_file(dir_ / "derivation.json",
                testderivation::derivation_json({{"3.3", "§3.3 Backstepping control: the test's sentence."}}));
-    plots_ = have_gnuplot() ? std::vector<std::string>{} : std::vector<std::string>{"--no-plots"};
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -133,7 +130,9 @@ class LawrunShards : public ::testing::Test {
   }
 
   fs::path dir_;
-  std::vector<std::string> plots_;
+  // The plot scripts are written and compared; the figures are not drawn (gnuplot is `true`),
+  // which keeps the test at a few seconds: they are gnuplot's rendering of the compared scripts.
+  std::vector<std::string> plots_{"--gnuplot", "/bin/true"};
 };
 
 TEST_F(LawrunShards, MergedShardsAreTheUnshardedRunByteForByte) {
@@ -148,6 +147,7 @@ TEST_F(LawrunShards, MergedShardsAreTheUnshardedRunByteForByte) {
   const auto expected = tree(dir_ / "whole");
   const auto got = tree(dir_ / "merged");
   ASSERT_GT(expected.size(), 8u);
+  EXPECT_TRUE(expected.count("plots/bs_nominal.gp") && expected.count("plots/region_roa_nominal_chain6.thesis_bs_derived.gp"));
   for (const auto& [path, text] : expected) {
     const auto it = got.find(path);
     ASSERT_NE(it, got.end()) << path << " is missing from the merged output";
