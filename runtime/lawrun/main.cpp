@@ -285,7 +285,14 @@ int merge(const Options& opt) {
   const fs::path out = lawrun::OutputFolder::check(opt.out);
   const lawrun::Registry registry = compiled_registry();
   std::vector<lawrun::ShardData> shards;
-  for (const auto& folder : opt.shards) shards.push_back(lawrun::read_shard_file(folder));
+  for (const auto& folder : opt.shards) {
+    // OUT replaces its folder whole: it must not be a shard it reads.
+    std::error_code error;
+    if (fs::exists(out) && fs::equivalent(out, folder, error)) {
+      throw lawrun::InputError(fmt::format("merge: the output folder {} is also a shard given ({})", opt.out, folder));
+    }
+    shards.push_back(lawrun::read_shard_file(folder));
+  }
   lawrun::check_shard_set(shards, LAWGEN_VERSION, law_names(registry));
   const Job job = make_job(shards.front().source, opt, registry, !opt.no_plots);
   const lawrun::MergedResults merged = lawrun::merge_results(shards, job.runs, job.region_jobs);

@@ -177,6 +177,10 @@ TEST_F(LawrunShards, MissingDuplicateAndIncompatibleShardsAreRefused) {
   const fs::path s3 = shard(3, 3, "s3", scenarios());
   expect_refused({s1, s2}, "merge: shard 3/3 is missing");
   expect_refused({s1, s2, s2, s3}, "s2/shard.json: shard 2/3 is given twice");
+  const Result into_shard = merge(s1, {s1, s2, s3});
+  EXPECT_EQ(into_shard.exit_code, 2) << into_shard.err;
+  EXPECT_NE(into_shard.err.find("is also a shard given"), std::string::npos) << into_shard.err;
+  EXPECT_TRUE(fs::exists(s1 / "shard.json")) << "the shard is left as it was";
 
   // Another scenario file (the same name, another duration): its shard does not fit.
   fs::create_directories(dir_ / "other");
