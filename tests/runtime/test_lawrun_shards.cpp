@@ -203,6 +203,15 @@ TEST_F(LawrunShards, MissingDuplicateAndIncompatibleShardsAreRefused) {
   write_file(dir_ / "old" / "shard.json", text);
   expect_refused({s1, s2, dir_ / "old"}, "old/shard.json: written by lawrun 0.0.1, this is lawrun ");
 
+  // Results edited to another shape (the writers index them by the plant's states).
+  fs::copy(s1, dir_ / "edited", fs::copy_options::recursive);
+  text = read_file(dir_ / "edited" / "shard.json");
+  const std::string state = "\"final_state\": [";
+  text.insert(text.find(state) + state.size(), "1.0,");
+  write_file(dir_ / "edited" / "shard.json", text);
+  expect_refused({dir_ / "edited", s2, s3}, "edited/shard.json: run 0 (runs/bs/nominal/chain6.thesis_bs_derived__dopri5): "
+                                            "its results do not match the states of law 'chain6.thesis_bs_derived'");
+
   // A folder that is no shard output, and a shard whose trajectory was lost.
   expect_refused({s1, s2, dir_ / "other"}, "other/shard.json: cannot read the shard file");
   fs::remove(s1 / "runs" / "bs" / "nominal" / "chain6.thesis_bs_derived__dopri5.csv");

@@ -161,6 +161,22 @@ std::optional<std::string> optional_string_of(const json& value) {
 
 std::string shard_path(const std::string& folder) { return (fs::path(folder) / kShardFile).string(); }
 
+// What in `o` does not have the shape `law`'s runs give it, or nullptr: the writers index these
+// vectors by the plant's states and inputs and the CSV columns, so a shard file edited by hand
+// must not reach them otherwise.
+const char* misshapen(const RunOutcome& o, const gen::LawInfo& law) {
+  const auto states = static_cast<Eigen::Index>(law.plant->num_states);
+  const auto inputs = static_cast<Eigen::Index>(law.plant->num_inputs);
+  if (o.summary.final_state.size() != states || o.summary.max_abs_state.size() != states) return "the states";
+  if (o.summary.peak_abs_input.size() != inputs || o.variation_rate.size() != inputs) return "the inputs";
+  if (o.extents.size() != csv_columns(law).size()) return "the CSV columns";
+  if (o.summary.attitudes.size() != static_cast<std::size_t>(law.plant->num_angle_states)) return "the angle states";
+  for (std::size_t i = 0; i < o.summary.attitudes.size(); ++i) {
+    if (o.summary.attitudes[i].state != law.plant->angle_states[i]) return "the angle states";
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::string ShardSpec::text() const { return fmt::format("{}/{}", index, count); }
@@ -322,6 +338,10 @@ MergedResults merge_results(const std::vector<ShardData>& shards, const std::vec
       if (run.stem != runs[run.index].stem) {
         throw InputError(fmt::format("{}: run {} is {}, the scenario file's plan has {} there", path, run.index,
                                      run.stem, runs[run.index].stem));
+      }
+      if (const char* what = misshapen(run.outcome, *runs[run.index].law)) {
+        throw InputError(fmt::format("{}: run {} ({}): its results do not match {} of law '{}'", path, run.index,
+                                     run.stem, what, runs[run.index].law->name));
       }
       const fs::path csv = fs::path(shard.folder) / (run.stem + ".csv");
       if (!fs::is_regular_file(csv)) throw InputError(fmt::format("{}: missing (a shard's trajectory)", csv.string()));
