@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "lawrun/derivation_summary.hpp"
-#include "lawrun/region.hpp"
-#include "lawrun/runner.hpp"
-#include "lawrun/scenario.hpp"
+#include "lawrun/report/derivation_summary.hpp"
+#include "lawrun/running/region.hpp"
+#include "lawrun/running/runner.hpp"
+#include "lawrun/scenario/scenario.hpp"
 #include "output/json.hpp"
 
 namespace lawrun {
@@ -37,7 +37,7 @@ struct PlotSet {
 struct ReportInput {
   const ScenarioFile* file = nullptr;
   const Registry* registry = nullptr;
-  const DerivationSummary* derivation = nullptr;
+  const DerivationSummary* derivation = nullptr;  // nullptr when no scenario names a design
   const std::vector<PlannedRun>* runs = nullptr;
   const std::vector<RunOutcome>* outcomes = nullptr;  // parallel to runs
   const std::vector<PlotSet>* plots = nullptr;
