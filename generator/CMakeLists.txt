@@ -43,7 +43,9 @@ add_library(lawgen_core STATIC
   check/structure.cpp
   emit/expr_graph.cpp
   emit/cse.cpp
+  emit/expr_printer.cpp
   emit/cxx_printer.cpp
+  emit/c_printer.cpp
   emit/math_printer.cpp
   emit/function_emitter.cpp
   emit/escape.cpp

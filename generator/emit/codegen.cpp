@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "emit/escape.hpp"
+#include "emit/expr_printer.hpp"
 #include "emit/function_emitter.hpp"
 #include "report/derivation_json.hpp"
 #include "report/derivation_report.hpp"
@@ -16,13 +17,6 @@ namespace {
 
 // Text from the spec reaches templates as text_node()s (escape.hpp), the template choosing the
 // context; identifiers (validated at spec load) and computed code are inserted as they are.
-
-// A double literal: the shortest decimal that reads back exactly, with a ".0" if it needs one.
-std::string shortest(double v) {
-  std::string s = format_number(v);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
 
 // The initializer of a const char* array: string literals separated by commas.
 std::string name_list(const std::vector<std::string>& names) {
@@ -90,7 +84,7 @@ std::vector<std::string> param_doc(const std::vector<const Parameter*>& params) 
   std::vector<std::string> out;
   for (size_t i = 0; i < params.size(); ++i) {
     const Parameter& p = *params[i];
-    out.push_back("params[" + std::to_string(i) + "] " + p.name + " = " + shortest(p.value) +
+    out.push_back("params[" + std::to_string(i) + "] " + p.name + " = " + double_literal(p.value) +
                   (p.description.empty() ? "" : ": " + p.description));
   }
   return out;
@@ -155,7 +149,7 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
     pnames.push_back(prm.name);
   }
   std::string def_list;
-  for (size_t i = 0; i < defaults.size(); ++i) def_list += (i ? ", " : "") + shortest(defaults[i]);
+  for (size_t i = 0; i < defaults.size(); ++i) def_list += (i ? ", " : "") + double_literal(defaults[i]);
 
   const SourceFile* src = source(project, p.source);
   const auto angles = p.angle_states();
@@ -217,10 +211,10 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   std::string def_list, init_list;
   std::vector<std::string> pnames;
   for (size_t i = 0; i < params.size(); ++i) {
-    def_list += (i ? ", " : "") + shortest(params[i]->value);
+    def_list += (i ? ", " : "") + double_literal(params[i]->value);
     pnames.push_back(params[i]->name);
   }
-  for (size_t i = 0; i < l.ctrl_init.size(); ++i) init_list += (i ? ", " : "") + shortest(l.ctrl_init[i]);
+  for (size_t i = 0; i < l.ctrl_init.size(); ++i) init_list += (i ? ", " : "") + double_literal(l.ctrl_init[i]);
 
   mstch::array maps;
   if (l.true_plant) {

@@ -2,11 +2,12 @@
 
 #include "emit/cse.hpp"
 #include "emit/cxx_printer.hpp"
+#include "emit/expr_printer.hpp"
 #include "emit/expr_graph.hpp"
 
 namespace lawgen::emit {
 
-EmittedFunction emit_function(const FunctionDef& def) {
+EmittedFunction emit_function(const FunctionDef& def, const Dialect& dialect) {
   std::vector<GiNaC::ex> symbols;
   std::vector<std::string> names;
   std::vector<std::pair<size_t, size_t>> slot;  // symbol -> (input array, index)
@@ -30,7 +31,7 @@ EmittedFunction emit_function(const FunctionDef& def) {
     }
 
   const Schedule schedule = schedule_temporaries(graph, roots);
-  const PrintedBody printed = print_cxx(graph, schedule, roots);
+  const PrintedBody printed = print_body(graph, schedule, roots, dialect);
 
   EmittedFunction f;
   f.name = def.name;
@@ -41,28 +42,37 @@ EmittedFunction emit_function(const FunctionDef& def) {
   for (size_t k = 0; k < symbols.size(); ++k)
     if (printed.symbol_used[k]) array_used[slot[k].first] = true;
 
-  for (const auto& fn : printed.std_functions) f.body.push_back("using std::" + fn + ";");
+  for (const auto& fn : printed.std_functions)
+    if (std::string line = dialect.using_declaration(fn); !line.empty()) f.body.push_back(std::move(line));
+  const std::string scalar = dialect.scalar();
+  // An input array or output the body does not touch: unnamed in C++, named and cast to void in C99.
+  auto unused = [&](const std::string& name) {
+    if (dialect.unnamed_parameters()) return "/*" + name + "*/";
+    f.body.push_back("(void)" + name + ";");
+    return name;
+  };
+  std::string params;
+  for (size_t a = 0; a < def.inputs.size(); ++a) {
+    const std::string& n = def.inputs[a].name;
+    params += std::string(params.empty() ? "" : ", ") + "const " + scalar + "* " + (array_used[a] ? n : unused(n));
+  }
+  for (const auto& out : def.outputs) {
+    const std::string& n = out.name;
+    params += (params.empty() ? "" : ", ") + scalar + "* " + (out.values.empty() ? unused(n) : n);
+  }
+  f.parameters = params;
   for (size_t k = 0; k < symbols.size(); ++k)
     if (printed.symbol_used[k])
-      f.body.push_back("const Scalar " + names[k] + " = " + def.inputs[slot[k].first].name + "[" +
+      f.body.push_back("const " + scalar + " " + names[k] + " = " + def.inputs[slot[k].first].name + "[" +
                        std::to_string(slot[k].second) + "];");
   for (const auto& t : printed.temporaries) f.body.push_back(t);
   size_t r = 0;
   for (const auto& out : def.outputs)
     for (size_t i = 0; i < out.values.size(); ++i)
       f.body.push_back(out.name + "[" + std::to_string(i) + "] = " + printed.outputs[r++] + ";");
-
-  std::string params;
-  for (size_t a = 0; a < def.inputs.size(); ++a) {
-    const std::string& n = def.inputs[a].name;
-    params += (params.empty() ? "" : ", ") + std::string("const Scalar* ") + (array_used[a] ? n : "/*" + n + "*/");
-  }
-  for (const auto& out : def.outputs) {
-    const std::string& n = out.name;
-    params += (params.empty() ? "" : ", ") + std::string("Scalar* ") + (out.values.empty() ? "/*" + n + "*/" : n);
-  }
-  f.parameters = params;
   return f;
 }
+
+EmittedFunction emit_function(const FunctionDef& def) { return emit_function(def, CxxDialect()); }
 
 }  // namespace lawgen::emit

@@ -30,13 +30,17 @@ struct FunctionDef {
 
 struct EmittedFunction {
   std::string name;
-  std::string parameters;         // "const Scalar* state, ..., Scalar* state_dot"
+  std::string parameters;         // "const Scalar* state, ..., Scalar* state_dot" (the dialect's scalar)
   std::vector<std::string> body;  // statements, unindented
-  long ops = 0;                   // operators and calls, see cxx_printer.hpp
+  long ops = 0;                   // operators and calls, see expr_printer.hpp
   size_t temporaries = 0;
 };
 
-// Throws std::invalid_argument when an output uses a symbol that is no input.
+class Dialect;
+
+// Throws std::invalid_argument when an output uses a symbol that is no input. Without a dialect:
+// C++, templated on Scalar (cxx_printer.hpp).
+EmittedFunction emit_function(const FunctionDef& def, const Dialect& dialect);
 EmittedFunction emit_function(const FunctionDef& def);
 
 }  // namespace lawgen::emit
