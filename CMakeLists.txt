@@ -64,9 +64,11 @@ add_subdirectory(generator)
 add_subdirectory(runtime)
 
 # `cmake --build build --target regenerate` rewrites generated/ from the specs in examples/: the
-# PVTOL project at the top of generated/, every other project in a folder of its own.
+# PVTOL project at the top of generated/, every other project in a folder of its own, and the
+# PVTOL project's C99 variant in generated/c99 (examples/embed_c uses it).
 add_custom_target(regenerate
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml --out ${LAWGEN_GENERATED_DIR}
+  COMMAND lawgen generate --lang c99 ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml --out ${LAWGEN_GENERATED_DIR}/c99
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml --out ${LAWGEN_GENERATED_DIR}/quadrotor
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/cartpole/cartpole.toml --out ${LAWGEN_GENERATED_DIR}/cartpole
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/acrobot/acrobot.toml --out ${LAWGEN_GENERATED_DIR}/acrobot

@@ -1,6 +1,6 @@
 // lawgen: derive control laws from a plant spec and its recipes, check them, emit C++.
 //
-//   lawgen generate [SPEC] [--out DIR] [--set name=value]... [--templates DIR] [--allow-read DIR]...
+//   lawgen generate [SPEC] [--out DIR] [--lang cxx|c99] [--set name=value]... [--templates DIR] [--allow-read DIR]...
 //   lawgen check    [SPEC] [--set name=value]... [--allow-read DIR]...
 //
 // Exit codes (kExitCodes below, printed by --help): 0 ok, 1 a derived law fails a check, 2 bad
@@ -78,6 +78,7 @@ struct Options {
   std::string depfile;         // generate: also write a Make-style depfile here
   std::string depfile_target;  // the file the depfile's rule is for; empty: OUT/MANIFEST
   std::string cxx_namespace;   // generate: overrides the spec's [output] namespace
+  std::string lang = "cxx";    // generate: the language of the generated code
   bool check_only = false;     // generate --check: write nothing, exit 1 if anything would change
 };
 
@@ -240,10 +241,15 @@ int run_generate(const Options& o, const Resources& found) {
   if (!o.cxx_namespace.empty())
     if (const std::string why = lawgen::namespace_problem(o.cxx_namespace); !why.empty())
       throw lawgen::SpecError(lawgen::Location{"--namespace", "", 0, 0}, "'" + o.cxx_namespace + "': " + why);
+  const auto language = o.lang == "c99" ? lawgen::emit::Language::kC99 : lawgen::emit::Language::kCxx;
   auto project = load(o);
-  const lawgen::emit::TemplateSet templates(o.templates);
+  // The C99 templates are in a subfolder of the templates, beside the shared banner.
+  const lawgen::emit::TemplateSet templates(o.templates, language == lawgen::emit::Language::kC99
+                                                             ? std::vector<std::string>{"c99"}
+                                                             : std::vector<std::string>{});
   const lawgen::emit::OutputSet files = lawgen::emit::generate_code(
-      *project, templates, {LAWGEN_VERSION, o.cxx_namespace.empty() ? project->cxx_namespace : o.cxx_namespace});
+      *project, templates,
+      {LAWGEN_VERSION, o.cxx_namespace.empty() ? project->cxx_namespace : o.cxx_namespace, language});
   const std::string header = "# Files written by lawgen " LAWGEN_VERSION " from " + project->label + "\n";
   if (o.check_only) return report_differences(files, o, header);
   std::optional<lawsim::AtomicFile> depfile;
@@ -327,6 +333,12 @@ int main(int argc, char** argv) {
                   "outer namespace of the generated code and prefix of its macros (default: the spec's "
                   "[output] namespace, else lawgen_generated); generations with different namespaces link "
                   "into one program");
+  gen->add_option("--lang", o.lang,
+                  "language of the generated code: cxx (header-only C++17 templates on Scalar, with the law "
+                  "table, registry and derivation report) or c99 (plain C headers with functions for double "
+                  "and float, prefixed with the namespace and the plant or law)")
+      ->check(CLI::IsMember({"cxx", "c99"}))
+      ->capture_default_str();
   CLI::App* check = app.add_subcommand("check", "derive and verify the laws of SPEC, print what was checked");
   CLI::Option* check_spec = add_common(check, o, found);
   try {

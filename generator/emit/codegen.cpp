@@ -1,12 +1,16 @@
 #include "emit/codegen.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <map>
 
+#include "emit/c_printer.hpp"
 #include "emit/escape.hpp"
 #include "emit/expr_printer.hpp"
 #include "emit/function_emitter.hpp"
 #include "report/derivation_json.hpp"
 #include "report/derivation_report.hpp"
+#include "spec/errors.hpp"
 #include "emit/math_printer.hpp"
 #include "symbolic/traverse.hpp"
 #include "util/fnv1a.hpp"
@@ -38,20 +42,111 @@ mstch::array lines(const std::vector<std::string>& v) {
   return a;
 }
 
-// function.mustache puts each doc line after "/// ": the lines are escaped for a C++ comment here.
-mstch::map function_context(const EmittedFunction& f, const std::vector<std::string>& doc) {
-  std::vector<std::string> comment_lines;
-  for (const auto& d : doc) comment_lines.push_back(cxx_comment(d));
-  return mstch::map{{"name", f.name},
-                    {"parameters", f.parameters},
-                    {"ops", std::to_string(f.ops)},
-                    {"doc", lines(comment_lines)},
-                    {"body", lines(f.body)}};
-}
-
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
+}
+
+// What one header is generated for: the language, and for C99 the prefix of its functions
+// (<prefix>_eval for double, <prefix>_evalf for float) and, upper-cased, of its constants. In C
+// there are no namespaces: the prefix joins the generation's namespace and the plant or law, so
+// that two generations, and the plant and its laws, coexist in one program.
+struct Target {
+  Language language;
+  std::string prefix;
+  std::string namespace_macro;  // the generation's, for what all its headers share
+  std::string macro() const { return upper(prefix); }
+};
+
+Target target_for(const CodegenOptions& o, const std::string& name) {
+  return {o.language, o.cxx_namespace + "_" + name, upper(o.cxx_namespace)};
+}
+
+// The function partial puts each doc line after "/// ": the lines are escaped for a // comment
+// here. C++: one function template; C99: the function for double and for float (`variants`).
+mstch::map function_context(const FunctionDef& def, const std::vector<std::string>& doc, const Target& t) {
+  std::vector<std::string> comment_lines;
+  for (const auto& d : doc) comment_lines.push_back(cxx_comment(d));
+  if (t.language == Language::kCxx) {
+    const EmittedFunction f = emit_function(def);
+    return mstch::map{{"name", f.name},
+                      {"parameters", f.parameters},
+                      {"ops", std::to_string(f.ops)},
+                      {"doc", lines(comment_lines)},
+                      {"body", lines(f.body)}};
+  }
+  const std::string name = t.prefix + "_" + def.name;
+  mstch::array variants;
+  long ops = 0;
+  for (const CScalar scalar : {CScalar::kDouble, CScalar::kFloat}) {
+    const EmittedFunction f = emit_function(def, CDialect(scalar));
+    ops = f.ops;
+    variants.push_back(mstch::map{{"name", name + (scalar == CScalar::kFloat ? "f" : "")},
+                                  {"parameters", f.parameters},
+                                  {"body", lines(f.body)}});
+  }
+  return mstch::map{{"name", name}, {"ops", std::to_string(ops)}, {"doc", lines(comment_lines)}, {"variants", variants}};
+}
+
+// The identifiers one header declares beside its fixed ones. Index constants are made from spec
+// names (kStateTheta in C++, <PREFIX>_STATE_THETA in C99); two names that become one identifier
+// (x and X, a_b and aB), or a name that becomes a fixed declaration's, are refused here with the
+// names, not left to the compiler.
+class Identifiers {
+ public:
+  Identifiers(std::string file, std::string header) : file_(std::move(file)), header_(std::move(header)) {}
+
+  void add(const std::string& id, const std::string& what) {
+    const auto [it, fresh] = taken_.emplace(id, what);
+    if (!fresh)
+      throw SpecError(Location{file_, "", 0, 0}, header_ + ": " + what + " and " + it->second +
+                                                     " both become the identifier '" + id + "' of the generated code");
+  }
+
+ private:
+  std::string file_, header_;
+  std::map<std::string, std::string> taken_;
+};
+
+// "bsy_e1" -> "BsyE1": the C++ constant's name after its kind (kStateTheta).
+std::string camel(const std::string& name) {
+  std::string out;
+  bool start = true;
+  for (const char c : name) {
+    if (c == '_') {
+      start = true;
+      continue;
+    }
+    out += start ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+    start = false;
+  }
+  return out;
+}
+
+// The fixed declarations of the templates that an index constant could spell (kStateNames is
+// kState + "Names"), reserved before any index constant is added.
+void reserve_fixed(const Target& t, Identifiers& cxx, Identifiers& c) {
+  for (const char* id : {"kStateNames", "kInputNames", "kParamNames", "kParamDefaults", "kParamConstraints",
+                         "kCtrlStateNames", "kCtrlStateInit", "kMonitorNames"})
+    cxx.add(id, std::string("the header's ") + id);
+  for (const char* suffix : {"STATE_NAMES", "INPUT_NAMES", "PARAM_NAMES", "PARAM_DEFAULTS", "PARAM_CONSTRAINTS",
+                             "CTRL_NAMES", "CTRL_INIT", "MONITOR_NAMES", "ANGLE_STATES"})
+    c.add(t.macro() + "_" + suffix, std::string("the header's ") + t.macro() + "_" + suffix);
+}
+
+// The index constants of one kind (states, inputs, ...) for both languages: {{#states}} {{cxx}}
+// = {{index}} {{/states}}, {{c}} the C99 one.
+mstch::array index_constants(const std::vector<std::string>& names, const std::string& kind, const std::string& what,
+                             const Target& t, Identifiers& cxx, Identifiers& c) {
+  mstch::array out;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string cxx_id = "k" + camel(kind) + camel(names[i]);
+    const std::string c_id = t.macro() + "_" + upper(kind) + "_" + upper(names[i]);
+    cxx.add(cxx_id, what + " '" + names[i] + "'");
+    c.add(c_id, what + " '" + names[i] + "'");
+    out.push_back(mstch::map{{"index", std::to_string(i)}, {"cxx", cxx_id}, {"c", c_id}});
+  }
+  return out;
 }
 
 // What every template gets: the banner's fields and the generation's namespace. The fingerprint
@@ -102,6 +197,24 @@ std::string constraint_list(const std::vector<const Parameter*>& params) {
   return s;
 }
 
+// The same for C99, for the <PREFIX>_PARAM_CONSTRAINTS macro (enumerators of the C template's
+// <MACRO_PREFIX>_PARAM_* enum).
+std::string c_constraint_list(const std::vector<const Parameter*>& params, const Target& t) {
+  std::string s;
+  for (size_t i = 0; i < params.size(); ++i) {
+    const char* constraint = params[i]->positive ? "POSITIVE" : params[i]->nonzero ? "NONZERO" : "NONE";
+    s += (i ? ", " : "") + t.namespace_macro + "_PARAM_" + constraint;
+  }
+  return s;
+}
+
+// "x, vx, y" for a doc line.
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s;
+}
+
 std::string fingerprint(const std::vector<const SourceFile*>& sources) {
   Fnv1a h;
   for (const auto* s : sources) {
@@ -127,6 +240,56 @@ std::vector<std::string> equations(const Plant& p) {
   return out;
 }
 
+// A C99 initializer list of double constants, for the <PREFIX>_PARAM_DEFAULTS macro.
+std::string constant_list(const std::vector<double>& values) {
+  std::string s;
+  for (size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + double_literal(values[i]);
+  return s;
+}
+
+// params[i] = default, for each Scalar the target has: param_defaults<Scalar>() in C++,
+// <prefix>_param_defaults() and <prefix>_param_defaultsf() in C99.
+mstch::array default_assignments(const std::vector<const Parameter*>& params, CScalar scalar) {
+  mstch::array out;
+  for (size_t i = 0; i < params.size(); ++i)
+    out.push_back(mstch::map{{"index", std::to_string(i)}, {"value", c_constant(params[i]->value, scalar)}});
+  return out;
+}
+
+// What the plant and law templates of both languages share: counts, names, parameters and their
+// defaults and constraints, and the index constants (Identifiers refuses collisions).
+mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& params, const Target& t,
+                          Identifiers& cxx, Identifiers& c) {
+  reserve_fixed(t, cxx, c);
+  std::vector<std::string> pnames;
+  std::vector<double> defaults;
+  for (const auto* prm : params) {
+    pnames.push_back(prm->name);
+    defaults.push_back(prm->value);
+  }
+  const auto states = names_of(p.state), inputs = names_of(p.input);
+  return mstch::map{{"prefix", t.prefix},
+                    {"macro", t.macro()},
+                    {"num_states", std::to_string(p.state.size())},
+                    {"num_inputs", std::to_string(p.input.size())},
+                    {"num_params", std::to_string(params.size())},
+                    {"has_params", !params.empty()},
+                    {"state_names", name_list(states)},
+                    {"input_names", name_list(inputs)},
+                    {"param_names", name_list(pnames)},
+                    {"param_defaults", constant_list(defaults)},
+                    {"param_constraints", constraint_list(params)},
+                    {"c_param_constraints", c_constraint_list(params, t)},
+                    {"param_doc", text_nodes(param_doc(params))},
+                    {"state_list", text_node(join(states))},
+                    {"input_list", text_node(join(inputs))},
+                    {"states", index_constants(states, "state", "state", t, cxx, c)},
+                    {"inputs", index_constants(inputs, "input", "input", t, cxx, c)},
+                    {"params", index_constants(pnames, "param", "parameter", t, cxx, c)},
+                    {"defaults", default_assignments(params, CScalar::kDouble)},
+                    {"defaults_float", default_assignments(params, CScalar::kFloat)}};
+}
+
 std::string render_plant(const Project& project, const Plant& p, const TemplateSet& t, const CodegenOptions& o) {
   FunctionDef def{"rhs",
                   {{"state", p.state_ex()}, {"input", p.input_ex()}, {"params", {}}},
@@ -136,43 +299,25 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
     def.inputs[2].symbols.push_back(prm.symbol);
     params.push_back(&prm);
   }
-  const EmittedFunction f = emit_function(def);
-
   std::vector<std::string> doc = {"State equations of " + p.name + ", state_dot = f(state, input; params)."};
   for (const auto& e : equations(p)) doc.push_back("  " + e);
   if (p.lagrange) doc.push_back("Derived by lawgen from the Lagrangian and generalized forces of the spec.");
 
-  std::vector<double> defaults;
-  std::vector<std::string> pnames;
-  for (const auto& prm : p.params) {
-    defaults.push_back(prm.value);
-    pnames.push_back(prm.name);
-  }
-  std::string def_list;
-  for (size_t i = 0; i < defaults.size(); ++i) def_list += (i ? ", " : "") + double_literal(defaults[i]);
-
+  const Target target = target_for(o, p.name);
+  Identifiers cxx(p.source, "plant " + p.name), c(p.source, "plant " + p.name);
+  mstch::map ctx = header_context(p, params, target, cxx, c);
   const SourceFile* src = source(project, p.source);
   const auto angles = p.angle_states();
   std::string angle_list;
   for (size_t i = 0; i < angles.size(); ++i) angle_list += (i ? ", " : "") + std::to_string(angles[i]);
-  mstch::map ctx{{"namespace", p.name},
-                 {"title", text_node(p.title)},
-                 {"num_states", std::to_string(p.state.size())},
-                 {"num_angle_states", std::to_string(angles.size())},
-                 {"has_angle_states", !angles.empty()},
-                 {"angle_states", angle_list},
-                 {"num_inputs", std::to_string(p.input.size())},
-                 {"num_params", std::to_string(p.params.size())},
-                 {"has_params", !p.params.empty()},
-                 {"state_names", name_list(names_of(p.state))},
-                 {"input_names", name_list(names_of(p.input))},
-                 {"param_names", name_list(pnames)},
-                 {"param_defaults", def_list},
-                 {"param_constraints", constraint_list(params)},
-                 {"param_doc", text_nodes(param_doc(params))},
-                 {"function", function_context(f, doc)}};
+  merge(ctx, mstch::map{{"namespace", p.name},
+                        {"title", text_node(p.title)},
+                        {"num_angle_states", std::to_string(angles.size())},
+                        {"has_angle_states", !angles.empty()},
+                        {"angle_states", angle_list},
+                        {"function", function_context(def, doc, target)}});
   merge(ctx, banner(o, project, src ? src->label : p.source, src ? src->fingerprint : project.fingerprint));
-  return t.render("plant.hpp.mustache", ctx);
+  return t.render(o.language == Language::kCxx ? "plant.hpp.mustache" : "c99/plant.h.mustache", ctx);
 }
 
 std::string render_law(const Project& project, const Law& l, const TemplateSet& t, const CodegenOptions& o) {
@@ -184,51 +329,48 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   for (const auto* prm : params) psyms.push_back(prm->symbol);
   std::vector<GiNaC::ex> ctrl(l.ctrl_state.begin(), l.ctrl_state.end());
 
-  const EmittedFunction eval =
-      emit_function({"eval", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}},
-                     {{"input", l.output}, {"ctrl_dot", l.ctrl_rhs}}});
+  const FunctionDef eval{"eval", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}},
+                         {{"input", l.output}, {"ctrl_dot", l.ctrl_rhs}}};
   std::vector<GiNaC::ex> mon;
   std::vector<std::string> mon_names;
   for (const auto& m : l.monitors) {
     mon.push_back(m.value);
     mon_names.push_back(m.name);
   }
-  const EmittedFunction monitors =
-      emit_function({"monitors", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}}, {{"monitor", mon}}});
+  const FunctionDef monitors{"monitors", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}}, {{"monitor", mon}}};
 
   std::vector<GiNaC::ex> init = l.ctrl_init_expr;
   init.resize(l.ctrl_state.size(), 0);
-  const EmittedFunction init_fn = emit_function({"ctrl_init", {{"params", psyms}}, {{"ctrl", init}}});
+  const FunctionDef init_fn{"ctrl_init", {{"params", psyms}}, {{"ctrl", init}}};
 
   std::vector<std::string> eval_doc = {"The law " + l.qualified_name() + ": " + l.title + "."};
   for (const auto& d : l.definition) eval_doc.push_back(d);
-  std::vector<std::string> mon_doc = {"Monitors of " + l.qualified_name() + ", monitor[i] in the order of kMonitorNames."};
+
+  std::string init_list;
+  for (size_t i = 0; i < l.ctrl_init.size(); ++i) init_list += (i ? ", " : "") + double_literal(l.ctrl_init[i]);
+
+  const Target target = target_for(o, l.identifier());
+  const std::string monitor_names = o.language == Language::kCxx ? "kMonitorNames" : target.macro() + "_MONITOR_NAMES";
+  std::vector<std::string> mon_doc = {"Monitors of " + l.qualified_name() + ", monitor[i] in the order of " + monitor_names + "."};
   for (size_t i = 0; i < l.monitors.size() && i < 12; ++i) {
     const std::string text = to_text(l.monitors[i].value);
     if (text.size() < 100) mon_doc.push_back("  " + l.monitors[i].name + " = " + text);
   }
-
-  std::string def_list, init_list;
-  std::vector<std::string> pnames;
-  for (size_t i = 0; i < params.size(); ++i) {
-    def_list += (i ? ", " : "") + double_literal(params[i]->value);
-    pnames.push_back(params[i]->name);
-  }
-  for (size_t i = 0; i < l.ctrl_init.size(); ++i) init_list += (i ? ", " : "") + double_literal(l.ctrl_init[i]);
-
   mstch::array maps;
   if (l.true_plant) {
     std::vector<GiNaC::ex> tp;
     for (const auto& prm : l.true_plant->params) tp.push_back(prm.symbol);
-    const EmittedFunction from = emit_function(
-        {"design_state_from_plant", {{"plant_state", l.true_plant->state_ex()}, {"plant_params", tp}}, {{"design_state", l.design_from_plant}}});
-    const EmittedFunction to = emit_function(
-        {"plant_state_from_design", {{"design_state", p.state_ex()}, {"plant_params", tp}}, {{"plant_state", l.plant_from_design}}});
+    const FunctionDef from{"design_state_from_plant", {{"plant_state", l.true_plant->state_ex()}, {"plant_params", tp}},
+                           {{"design_state", l.design_from_plant}}};
+    const FunctionDef to{"plant_state_from_design", {{"design_state", p.state_ex()}, {"plant_params", tp}},
+                         {{"plant_state", l.plant_from_design}}};
     maps.push_back(mstch::map{
         {"true_plant", l.true_plant->name},
         {"from", function_context(from, {"The design model's state from the state of " + l.true_plant->name +
-                                         " (the recipe's coordinate changes); plant_params are " + l.true_plant->name + "'s."})},
-        {"to", function_context(to, {"The state of " + l.true_plant->name + " from the design model's (the inverse map)."})}});
+                                         " (the recipe's coordinate changes); plant_params are " + l.true_plant->name + "'s."},
+                                  target)},
+        {"to", function_context(to, {"The state of " + l.true_plant->name + " from the design model's (the inverse map)."},
+                                target)}});
   }
 
   std::vector<const SourceFile*> srcs;
@@ -236,31 +378,29 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   if (const SourceFile* s = source(project, l.source)) srcs.push_back(s);
   for (const auto& a : l.also_from)
     if (const SourceFile* s = source(project, a)) srcs.push_back(s);
-  mstch::map ctx{{"namespace", l.identifier()},
-                 {"qualified_name", l.qualified_name()},
-                 {"title", text_node(l.title)},
-                 {"plant", p.name},
-                 {"num_states", std::to_string(p.state.size())},
-                 {"num_inputs", std::to_string(p.input.size())},
-                 {"num_ctrl_states", std::to_string(l.ctrl_state.size())},
-                 {"num_params", std::to_string(params.size())},
-                 {"num_monitors", std::to_string(l.monitors.size())},
-                 {"has_ctrl", !l.ctrl_state.empty()},
-                 {"has_params", !params.empty()},
-                 {"has_monitors", !l.monitors.empty()},
-                 {"ctrl_names", name_list(names_of(l.ctrl_state))},
-                 {"ctrl_init", init_list},
-                 {"param_names", name_list(pnames)},
-                 {"param_defaults", def_list},
-                 {"param_constraints", constraint_list(params)},
-                 {"param_doc", text_nodes(param_doc(params))},
-                 {"monitor_names", name_list(mon_names)},
-                 {"eval", function_context(eval, eval_doc)},
-                 {"monitors", function_context(monitors, mon_doc)},
-                 {"init", function_context(init_fn, {"The initial state of the law's own states ctrl for these params."})},
-                 {"maps", maps}};
+  Identifiers cxx(l.source, "law " + l.qualified_name()), c(l.source, "law " + l.qualified_name());
+  mstch::map ctx = header_context(p, params, target, cxx, c);
+  const auto ctrl_names = names_of(l.ctrl_state);
+  merge(ctx, mstch::map{{"namespace", l.identifier()},
+                        {"qualified_name", l.qualified_name()},
+                        {"title", text_node(l.title)},
+                        {"plant", p.name},
+                        {"num_ctrl_states", std::to_string(l.ctrl_state.size())},
+                        {"num_monitors", std::to_string(l.monitors.size())},
+                        {"has_ctrl", !l.ctrl_state.empty()},
+                        {"has_monitors", !l.monitors.empty()},
+                        {"ctrl_names", name_list(ctrl_names)},
+                        {"ctrl_list", text_node(join(ctrl_names))},
+                        {"ctrl_init", init_list},
+                        {"monitor_names", name_list(mon_names)},
+                        {"ctrls", index_constants(ctrl_names, "ctrl", "controller state", target, cxx, c)},
+                        {"monitor_indices", index_constants(mon_names, "monitor", "monitor", target, cxx, c)},
+                        {"eval", function_context(eval, eval_doc, target)},
+                        {"monitors", function_context(monitors, mon_doc, target)},
+                        {"init", function_context(init_fn, {"The initial state of the law's own states ctrl for these params."}, target)},
+                        {"maps", maps}});
   merge(ctx, banner(o, project, l.source, fingerprint(srcs)));
-  return t.render("law.hpp.mustache", ctx);
+  return t.render(o.language == Language::kCxx ? "law.hpp.mustache" : "c99/law.h.mustache", ctx);
 }
 
 std::string render_registry(const Project& project, const TemplateSet& t, const CodegenOptions& o) {
@@ -300,11 +440,21 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
 
 }  // namespace
 
-std::string plant_header(const Plant& p) { return p.name + "/plant.hpp"; }
-std::string law_header(const Law& l) { return l.plant->name + "/laws/" + l.name + ".hpp"; }
+std::string plant_header(const Plant& p, Language language) {
+  return p.name + (language == Language::kCxx ? "/plant.hpp" : "/plant.h");
+}
+std::string law_header(const Law& l, Language language) {
+  return l.plant->name + "/laws/" + l.name + (language == Language::kCxx ? ".hpp" : ".h");
+}
 
 OutputSet generate_code(const Project& project, const TemplateSet& templates, const CodegenOptions& options) {
   OutputSet out;
+  if (options.language == Language::kC99) {
+    // The plants and laws only: the law table, the registry and the report are the C++ runtime's.
+    for (const auto& p : project.plants) out.add(plant_header(p, Language::kC99), render_plant(project, p, templates, options));
+    for (const auto& l : project.laws) out.add(law_header(l, Language::kC99), render_law(project, l, templates, options));
+    return out;
+  }
   mstch::map table_ctx;
   merge(table_ctx, banner(options, project, project.label, project.fingerprint));
   out.add("law_table.hpp", templates.render("law_table.hpp.mustache", table_ctx));

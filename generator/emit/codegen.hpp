@@ -11,18 +11,24 @@
 
 namespace lawgen::emit {
 
+// What the generated code is: C++ headers (function templates on Scalar, the law table and the
+// registry, the derivation report) or C99 headers (functions for double and float).
+enum class Language { kCxx, kC99 };
+
 struct CodegenOptions {
   std::string version;  // lawgen's, for banners
   // The outer namespace of everything generated (and the prefix of its macros, upper-cased), so
   // that two generations link into one program: the spec's [output] namespace, or
   // `lawgen generate --namespace`.
   std::string cxx_namespace = "lawgen_generated";
+  // C99: every function and constant is prefixed with the namespace and the plant or law instead.
+  Language language = Language::kCxx;
 };
 
 OutputSet generate_code(const Project& project, const TemplateSet& templates, const CodegenOptions& options);
 
 // Relative paths of the generated headers.
-std::string plant_header(const Plant& p);  // "<plant>/plant.hpp"
-std::string law_header(const Law& l);      // "<plant>/laws/<law>.hpp"
+std::string plant_header(const Plant& p, Language language = Language::kCxx);  // "<plant>/plant.hpp" or .h
+std::string law_header(const Law& l, Language language = Language::kCxx);      // "<plant>/laws/<law>.hpp" or .h
 
 }  // namespace lawgen::emit

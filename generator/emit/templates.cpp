@@ -83,17 +83,25 @@ void validate(const fs::path& file, const std::string& text, const std::map<std:
 
 }  // namespace
 
-TemplateSet::TemplateSet(std::string folder) : folder_(std::move(folder)) {
+TemplateSet::TemplateSet(std::string folder, const std::vector<std::string>& subfolders) : folder_(std::move(folder)) {
   mstch::config::escape = [](const std::string& s) { return s; };
   if (!fs::is_directory(folder_))
     throw SpecError(Location{folder_, "", 0, 0}, "the templates folder does not exist");
-  for (const auto& entry : fs::directory_iterator(folder_)) {
-    const fs::path p = entry.path();
-    if (p.extension() != ".mustache" || !entry.is_regular_file()) continue;
-    templates_[p.filename().string()] = read_file(p);
-    // Partials: every template whose name has no second extension ("banner.mustache").
-    if (p.stem().extension().empty()) partials_[p.stem().string()] = templates_[p.filename().string()];
+  std::vector<std::string> prefixes = {""};
+  for (const auto& sub : subfolders) {
+    if (!fs::is_directory(fs::path(folder_) / sub))
+      throw SpecError(Location{(fs::path(folder_) / sub).string(), "", 0, 0}, "the templates folder does not exist");
+    prefixes.push_back(sub + "/");
   }
+  for (const auto& prefix : prefixes)
+    for (const auto& entry : fs::directory_iterator(fs::path(folder_) / prefix)) {
+      const fs::path p = entry.path();
+      if (p.extension() != ".mustache" || !entry.is_regular_file()) continue;
+      const std::string name = prefix + p.filename().string();
+      templates_[name] = read_file(p);
+      // Partials: every template whose name has no second extension ("banner.mustache").
+      if (p.stem().extension().empty()) partials_[prefix + p.stem().string()] = templates_[name];
+    }
   for (const auto& [name, text] : templates_) validate(fs::path(folder_) / name, text, partials_);
 }
 

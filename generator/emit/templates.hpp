@@ -1,6 +1,7 @@
 // The target-language text of every generated file lives in templates/ (mustache, rendered with
-// mstch); the engine only computes. A TemplateSet loads every template of one folder (those whose
-// name has no second extension, "banner.mustache", are also partials) and validates each when
+// mstch); the engine only computes. A TemplateSet loads every template of one folder and of the
+// subfolders asked for, named "c99/law.h.mustache" (those whose name has no second extension,
+// "banner.mustache", "c99/function.mustache", are also partials, "banner", "c99/function"), and validates each when
 // loading: sections balanced and closed with their own name, every partial known, no delimiter
 // change; a malformed template is a SpecError naming its file and line. Values are inserted
 // verbatim: text from specs reaches templates only as escape.hpp's per-context forms
@@ -17,7 +18,7 @@ namespace lawgen::emit {
 
 class TemplateSet {
  public:
-  explicit TemplateSet(std::string folder);
+  explicit TemplateSet(std::string folder, const std::vector<std::string>& subfolders = {});
 
   // Renders `name` (e.g. "law.hpp.mustache"); `context` gets "template" = name for the banner.
   std::string render(const std::string& name, mstch::map context) const;

@@ -103,7 +103,10 @@ INSTANTIATE_TEST_SUITE_P(
                       GeneratedProject{"pendubot", LAWGEN_EXAMPLES_DIR "/pendubot/pendubot.toml", LAWGEN_GENERATED_DIR "/pendubot"},
                       GeneratedProject{"ball_beam", LAWGEN_EXAMPLES_DIR "/ball_beam/ball_beam.toml",
                                        LAWGEN_GENERATED_DIR "/ball_beam"},
-                      GeneratedProject{"furuta", LAWGEN_EXAMPLES_DIR "/furuta/furuta.toml", LAWGEN_GENERATED_DIR "/furuta"}),
+                      GeneratedProject{"furuta", LAWGEN_EXAMPLES_DIR "/furuta/furuta.toml", LAWGEN_GENERATED_DIR "/furuta"},
+                      // The C99 variant of the PVTOL set (examples/embed_c includes it).
+                      GeneratedProject{"pvtol_c99", "--lang c99 " LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml",
+                                       LAWGEN_GENERATED_DIR "/c99"}),
     [](const ::testing::TestParamInfo<GeneratedProject>& i) { return i.param.name; });
 
 TEST(Regeneration, RewritesOnlyChangedFiles) {
@@ -157,7 +160,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"set_zero_gain", kSpec + " --set c3=0", "--set", "c3", "must be positive"},
         BadInput{"set_unknown_parameter", kSpec + " --set epsilon=0.2", "--set", "epsilon", "no parameter of that name"},
         BadInput{"set_nan", kSpec + " --set eps=nan", "--set", "eps", "is not a number"},
-        BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"}),
+        BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"},
+        BadInput{"unknown_language", kSpec + " --lang fortran", "--lang", "fortran", "not in {cxx,c99}"},
+        // Two names, one index constant: refused before anything is written, in either language.
+        BadInput{"index_constant_collision", kSpecs + "/index_collision.toml", "index_collision.toml", "plant mass",
+                 "parameter 'K' and parameter 'k' both become the identifier 'kParamK'"},
+        BadInput{"index_constant_collision_c99", "--lang c99 " + kSpecs + "/index_collision.toml", "index_collision.toml",
+                 "plant mass", "both become the identifier"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 TEST(Cli, CheckOfTheShippedSpecExitsZeroWithItsFindings) {
