@@ -4,15 +4,24 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant chain6: 6th-order integrator chain x1' = x2, ..., x6' = u2.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_chain6_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: x1, x2, x3, x4, x5, x6; input[i]: u2.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_CHAIN6_FINGERPRINT 0xbadb8ad61728a092ULL
 
 namespace lawgen_generated {
 
@@ -33,6 +42,18 @@ namespace chain6 {
 inline constexpr int kNumStates = 6;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 0;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateX1 = 0,
+  kStateX2 = 1,
+  kStateX3 = 2,
+  kStateX4 = 3,
+  kStateX5 = 4,
+  kStateX6 = 5,
+};
+enum Input : int {
+  kInputU2 = 0,
+};
 inline constexpr const char* kStateNames[] = { "x1", "x2", "x3", "x4", "x5", "x6" };
 inline constexpr const char* kInputNames[] = { "u2" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -48,7 +69,7 @@ inline constexpr int kNumAngleStates = 0;
 ///
 /// Total ops: 0
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* /*params*/, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* /*params*/, Scalar* state_dot) noexcept {
   const Scalar x2 = state[1];
   const Scalar x3 = state[2];
   const Scalar x4 = state[3];
@@ -63,5 +84,26 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* /*params
   state_dot[5] = u2;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* /*params*/) noexcept {
+}
+
 }  // namespace chain6
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_chain6_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::chain6::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_chain6_param_defaults(double* params) noexcept {
+  lawgen_generated::chain6::param_defaults<double>(params);
+}
+}
+#endif

@@ -130,7 +130,7 @@ void reserve_fixed(const Target& t, Identifiers& cxx, Identifiers& c) {
                          "kCtrlStateNames", "kCtrlStateInit", "kMonitorNames"})
     cxx.add(id, std::string("the header's ") + id);
   for (const char* suffix : {"STATE_NAMES", "INPUT_NAMES", "PARAM_NAMES", "PARAM_DEFAULTS", "PARAM_CONSTRAINTS",
-                             "CTRL_NAMES", "CTRL_INIT", "MONITOR_NAMES", "ANGLE_STATES"})
+                             "CTRL_NAMES", "CTRL_INIT", "MONITOR_NAMES", "ANGLE_STATES", "FINGERPRINT", "H"})
     c.add(t.macro() + "_" + suffix, std::string("the header's ") + t.macro() + "_" + suffix);
 }
 

@@ -33,11 +33,16 @@ function(lawgen_generated_project_tests name folder spec)
   target_include_directories(generated_numeric_${name} PRIVATE ${folder})
   target_compile_definitions(generated_numeric_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
   lawgen_discover_tests(generated_numeric_${name} PREFIX "${name}." LABELS numeric)
+  # The double build also defines the extern "C" entry points (LAWGEN_GENERATED_EXTERN_C).
   foreach(scalar float double)
+    set(extern_c)
+    if(scalar STREQUAL "double")
+      set(extern_c -DLAWGEN_GENERATED_EXTERN_C)
+    endif()
     add_test(NAME generated_headers_compile_strict_${name}_${scalar}
       COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
               -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
-              -Wold-style-cast -Wuseless-cast -Wcast-qual -Wundef -Werror
+              -Wold-style-cast -Wuseless-cast -Wcast-qual -Wundef -Werror ${extern_c}
               -DLAWGEN_TEST_SCALAR=${scalar} -I${folder}
               ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
     set_tests_properties(generated_headers_compile_strict_${name}_${scalar} PROPERTIES LABELS "codegen;quick")
@@ -220,3 +225,12 @@ foreach(compiler gcc clang)
     set_tests_properties(${test} PROPERTIES LABELS "codegen;quick" TIMEOUT 120)
   endforeach()
 endforeach()
+
+# The C++ generation's extern "C" entry points, called from a C99 host (test_extern_c.cpp).
+add_library(extern_c_host OBJECT extern_c_host.c)
+set_target_properties(extern_c_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(extern_c_host PRIVATE lawgen_warnings)
+add_executable(extern_c_tests test_extern_c.cpp extern_c_entry_points.cpp $<TARGET_OBJECTS:extern_c_host>)
+target_include_directories(extern_c_tests PRIVATE ${LAWGEN_GENERATED_DIR})
+target_link_libraries(extern_c_tests PRIVATE GTest::gtest_main lawgen_warnings)
+lawgen_discover_tests(extern_c_tests LABELS "numeric;quick")

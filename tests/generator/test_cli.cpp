@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 
 namespace {
 
@@ -237,7 +238,7 @@ TEST(Cli, SetChangesDefaultsInGeneratedCode) {
 
 TEST(Cli, APlainSetThatSeveralLawsHaveMustNameOne) {
   const fs::path out = fresh_dir("set_ambiguous");
-  const Result r = run("generate " + kSpec + " --set c1=0.8 --out " + out.string());
+  const Result r = run("generate " + kSpec + " --set flat_bs.c1=0.8 --out " + out.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--set: key 'c1': 3 laws have a parameter 'c1' (bs, flat_bs, thesis_bs): name one, as "
                           "--set bs.c1=VALUE"),
@@ -358,6 +359,34 @@ TEST(Cli, TheGeneratedPlantsMarkTheirAngles) {
     ss << in.rdbuf();
     EXPECT_NE(ss.str().find(text), std::string::npos) << file << " lacks " << text;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The hash of a header's banner "(fnv1a64 H)" and its FINGERPRINT macro's value "0xHULL".
+std::pair<std::string, std::string> banner_and_macro(const std::string& text) {
+  const size_t b = text.find("(fnv1a64 ");
+  const size_t m = text.find("_FINGERPRINT 0x");
+  if (b == std::string::npos || m == std::string::npos) return {};
+  const std::string banner = text.substr(b + 9, 16), macro = text.substr(m + 15, 16);
+  return {banner, text.compare(m + 31, 3, "ULL") == 0 ? macro : ""};
+}
+
+TEST(Cli, TheFingerprintMacroIsTheBannersHashAndFollowsTheOverrides) {
+  for (const char* header : {"pvtol/laws/flat_bs.hpp", "c99/pvtol/laws/flat_bs.h", "pvtol/plant.hpp", "c99/pvtol/plant.h"}) {
+    const auto [banner, macro] = banner_and_macro(read_tree(LAWGEN_GENERATED_DIR).at(header));
+    EXPECT_FALSE(banner.empty()) << header;
+    EXPECT_EQ(macro, banner) << header;
+  }
+  const fs::path out = fresh_dir("fingerprint_set");
+  ASSERT_EQ(run("generate " + kSpec + " --set flat_bs.c1=0.8 --out " + out.string()).code, 0);
+  const auto changed = banner_and_macro(read_tree(out).at("pvtol/laws/flat_bs.hpp"));
+  const auto shipped = banner_and_macro(read_tree(LAWGEN_GENERATED_DIR).at("pvtol/laws/flat_bs.hpp"));
+  EXPECT_EQ(changed.second, changed.first);
+  EXPECT_NE(changed.second, shipped.second) << "--set flat_bs.c1=0.8 must change flat_bs's fingerprint";
+  fs::remove_all(out);
 }
 
 }  // namespace

@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant acrobot: Acrobot, Spong 1995.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_acrobot_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: q1, w1, q2, w2; input[i]: tau.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] m1 = 1.0: mass of link 1 (kg)
 //   params[1] m2 = 1.0: mass of link 2 (kg)
 //   params[2] l1 = 1.0: length of link 1 (m)
@@ -21,6 +26,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_ACROBOT_FINGERPRINT 0x726b1eccb5080404ULL
 
 namespace lawgen_generated {
 
@@ -41,6 +50,26 @@ namespace acrobot {
 inline constexpr int kNumStates = 4;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 8;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateQ1 = 0,
+  kStateW1 = 1,
+  kStateQ2 = 2,
+  kStateW2 = 3,
+};
+enum Input : int {
+  kInputTau = 0,
+};
+enum Param : int {
+  kParamM1 = 0,
+  kParamM2 = 1,
+  kParamL1 = 2,
+  kParamLc1 = 3,
+  kParamLc2 = 4,
+  kParamI1 = 5,
+  kParamI2 = 6,
+  kParamG = 7,
+};
 inline constexpr const char* kStateNames[] = { "q1", "w1", "q2", "w2" };
 inline constexpr const char* kInputNames[] = { "tau" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -59,7 +88,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 312
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::cos;
   using std::sin;
   const Scalar q1 = state[0];
@@ -93,5 +122,34 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[3] = -m2*l1*I2*g*_tmp5*_tmp6 - m1*lc1*I2*g*_tmp5*_tmp6 + m2*lc2*I1*g*_tmp5*_tmp7 - l1*g*_tmp5*_tmp1*_tmp3*_tmp6 - m1*m2*lc1*g*_tmp5*_tmp3*_tmp6 + m1*m2*lc2*g*_tmp5*_tmp4*_tmp7 - m1*m2*l1*lc1*lc2*g*_tmp5*_tmp6*_tmp0 + lc2*g*_tmp5*_tmp1*_tmp2*_tmp7 - lc2*g*_tmp5*_tmp1*_tmp2*_tmp6*_tmp0 + l1*g*_tmp5*_tmp1*_tmp3*_tmp7*_tmp0 + m2*l1*lc2*I2*_tmp8*_tmp5*_tmp9 + Scalar(2)*w1*w2*m2*l1*lc2*I2*_tmp5*_tmp9 + m2*l1*lc2*I1*_tmp8*_tmp5*_tmp9 + l1*_tmp8*_tmp5*_tmp1*_tmp10*_tmp9 + Scalar(2)*w1*w2*l1*_tmp5*_tmp1*_tmp10*_tmp9 + lc2*_tmp8*_tmp5*_tmp1*l1*l1*l1*_tmp9 + m1*m2*l1*lc2*_tmp8*_tmp5*_tmp4*_tmp9 + Scalar(2)*_tmp8*_tmp5*_tmp1*_tmp2*_tmp3*_tmp0*_tmp9 + Scalar(2)*w1*w2*_tmp5*_tmp1*_tmp2*_tmp3*_tmp0*_tmp9 - tau*I2*_tmp5 - tau*I1*_tmp5 - tau*m1*_tmp5*_tmp4 - tau*m2*_tmp5*_tmp2 - tau*m2*_tmp5*_tmp3 - Scalar(2)*tau*m2*l1*lc2*_tmp5*_tmp0 + m2*l1*lc2*I2*_tmp5*_tmp11*_tmp9 + l1*_tmp5*_tmp11*_tmp1*_tmp10*_tmp9 + _tmp5*_tmp11*_tmp1*_tmp2*_tmp3*_tmp0*_tmp9;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(1.0);
+  params[1] = Scalar(1.0);
+  params[2] = Scalar(1.0);
+  params[3] = Scalar(0.5);
+  params[4] = Scalar(1.0);
+  params[5] = Scalar(0.083);
+  params[6] = Scalar(0.33);
+  params[7] = Scalar(9.8);
+}
+
 }  // namespace acrobot
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_acrobot_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::acrobot::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_acrobot_param_defaults(double* params) noexcept {
+  lawgen_generated::acrobot::param_defaults<double>(params);
+}
+}
+#endif

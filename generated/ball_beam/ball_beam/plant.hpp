@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant ball_beam: Ball and beam, Hauser, Sastry and Kokotovic 1992.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_ball_beam_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: r, vr, theta, omega; input[i]: tau.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] M = 0.05: ball mass (kg)
 //   params[1] R = 0.01: ball radius (m)
 //   params[2] Jb = 2e-06: ball's moment of inertia, 2/5 M R^2 (kg m^2)
@@ -18,6 +23,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_BALL_BEAM_FINGERPRINT 0xb6f27292666c4951ULL
 
 namespace lawgen_generated {
 
@@ -38,6 +47,23 @@ namespace ball_beam {
 inline constexpr int kNumStates = 4;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 5;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateR = 0,
+  kStateVr = 1,
+  kStateTheta = 2,
+  kStateOmega = 3,
+};
+enum Input : int {
+  kInputTau = 0,
+};
+enum Param : int {
+  kParamM = 0,
+  kParamR = 1,
+  kParamJb = 2,
+  kParamJ = 3,
+  kParamG = 4,
+};
 inline constexpr const char* kStateNames[] = { "r", "vr", "theta", "omega" };
 inline constexpr const char* kInputNames[] = { "tau" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -56,7 +82,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 33
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::cos;
   using std::sin;
   const Scalar r = state[0];
@@ -78,5 +104,31 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[3] = tau*_tmp2 - Scalar(2)*r*vr*omega*M*_tmp2 - r*M*g*_tmp2*cos(theta);
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(0.05);
+  params[1] = Scalar(0.01);
+  params[2] = Scalar(2e-06);
+  params[3] = Scalar(0.02);
+  params[4] = Scalar(9.81);
+}
+
 }  // namespace ball_beam
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_ball_beam_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::ball_beam::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_ball_beam_param_defaults(double* params) noexcept {
+  lawgen_generated::ball_beam::param_defaults<double>(params);
+}
+}
+#endif

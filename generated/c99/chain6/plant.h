@@ -20,6 +20,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_CHAIN6_FINGERPRINT 0xbadb8ad61728a092ULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

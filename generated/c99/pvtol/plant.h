@@ -24,6 +24,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_PVTOL_FINGERPRINT 0xabf5c685f9f0ed7bULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant cartpole: Cart-pole, Barto, Sutton and Anderson 1983.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_cartpole_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: x, vx, theta, omega; input[i]: F.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] mc = 1.0: cart mass (kg)
 //   params[1] mp = 0.1: pole mass (kg)
 //   params[2] l = 0.5: pivot to the pole's centre of mass, half its length (m)
@@ -17,6 +22,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_CARTPOLE_FINGERPRINT 0x8e5a4dba15abec20ULL
 
 namespace lawgen_generated {
 
@@ -37,6 +46,22 @@ namespace cartpole {
 inline constexpr int kNumStates = 4;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 4;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateX = 0,
+  kStateVx = 1,
+  kStateTheta = 2,
+  kStateOmega = 3,
+};
+enum Input : int {
+  kInputF = 0,
+};
+enum Param : int {
+  kParamMc = 0,
+  kParamMp = 1,
+  kParamL = 2,
+  kParamG = 3,
+};
 inline constexpr const char* kStateNames[] = { "x", "vx", "theta", "omega" };
 inline constexpr const char* kInputNames[] = { "F" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -55,7 +80,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 88
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::cos;
   using std::sin;
   const Scalar vx = state[1];
@@ -79,5 +104,30 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[3] = -Scalar(3)*F*_tmp6*_tmp0 + Scalar(3)*mc*g*_tmp6*_tmp2 + Scalar(3)*mp*g*_tmp6*_tmp2 - Scalar(3)*mp*l*_tmp6*_tmp5*_tmp0*_tmp2;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(1.0);
+  params[1] = Scalar(0.1);
+  params[2] = Scalar(0.5);
+  params[3] = Scalar(9.8);
+}
+
 }  // namespace cartpole
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_cartpole_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::cartpole::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_cartpole_param_defaults(double* params) noexcept {
+  lawgen_generated::cartpole::param_defaults<double>(params);
+}
+}
+#endif

@@ -4,19 +4,32 @@
 // (`cmake --build build --target regenerate`).
 //
 // Law chain6.fosmc_bl: First-order sliding mode with a boundary layer (thesis section 3.2 design), on the design model.
-// Reads the state of plant chain6; writes its 1 input(s). Self-contained: needs
-// <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
-// with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Reads the state of plant chain6; writes its 1 input(s). Self-contained C++17: needs
+// <cmath> only; no heap, no exceptions (every function is noexcept), no branches. Instantiate for
+// float, double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent
+// lookup. C and other languages call the double instantiation through extern "C" entry points
+// (lawgen_generated_chain6_fosmc_bl_eval, ...: see the end of the file).
+//
+// ctrl is the law's own state (dynamic extension, adaptive estimates, integrators): eval gives
+// its derivative ctrl_dot and the caller integrates it; ctrl += Ts*ctrl_dot once per sample at a
+// fixed rate is what `lawsim --method sampled:HZ` does. ctrl_init(params, ctrl) starts it.
+//
+// state[i], i = 0, 1, ...: x1, x2, x3, x4, x5, x6; input[i]: u2. Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>): the plant's, then
+// the law's own.
 //   params[0] k = 1.0: reaching-law gain, saturated and linear term alike
 //   params[1] lambda = 1.0: surface pole: s = (lambda + d/dt)^5 x1
 //   params[2] phi = 0.05: boundary-layer width
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from other sources or with other --set overrides changes it.
+#define LAWGEN_GENERATED_CHAIN6_FOSMC_BL_FINGERPRINT 0x934cf14076f7ae03ULL
 
 namespace lawgen_generated {
 
@@ -39,6 +52,26 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 3;
 inline constexpr int kNumMonitors = 1;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateX1 = 0,
+  kStateX2 = 1,
+  kStateX3 = 2,
+  kStateX4 = 3,
+  kStateX5 = 4,
+  kStateX6 = 5,
+};
+enum Input : int {
+  kInputU2 = 0,
+};
+enum Param : int {
+  kParamK = 0,
+  kParamLambda = 1,
+  kParamPhi = 2,
+};
+enum Monitor : int {
+  kMonitorSmc = 0,
+};
 inline constexpr const char* kParamNames[] = { "k", "lambda", "phi" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0, 0.05 };
 inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive };
@@ -59,7 +92,7 @@ inline constexpr const char* kMonitorNames[] = { "smc" };
 ///
 /// Total ops: 42
 template <typename Scalar>
-inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) {
+inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   using std::fmax;
   using std::fmin;
   using std::pow;
@@ -85,7 +118,7 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
 ///
 /// Total ops: 21
 template <typename Scalar>
-inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* monitor) {
+inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* monitor) noexcept {
   using std::pow;
   const Scalar x1 = state[0];
   const Scalar x2 = state[1];
@@ -101,14 +134,23 @@ inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* 
 ///
 /// Total ops: 0
 template <typename Scalar>
-inline void ctrl_init(const Scalar* /*params*/, Scalar* /*ctrl*/) {
+inline void ctrl_init(const Scalar* /*params*/, Scalar* /*ctrl*/) noexcept {
+}
+
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(1.0);
+  params[1] = Scalar(1.0);
+  params[2] = Scalar(0.05);
 }
 
 /// The design model's state from the state of pvtol (the recipe's coordinate changes); plant_params are pvtol's.
 ///
 /// Total ops: 13
 template <typename Scalar>
-inline void design_state_from_plant(const Scalar* plant_state, const Scalar* plant_params, Scalar* design_state) {
+inline void design_state_from_plant(const Scalar* plant_state, const Scalar* plant_params, Scalar* design_state) noexcept {
   using std::cos;
   using std::sin;
   const Scalar x = plant_state[0];
@@ -132,7 +174,7 @@ inline void design_state_from_plant(const Scalar* plant_state, const Scalar* pla
 ///
 /// Total ops: 13
 template <typename Scalar>
-inline void plant_state_from_design(const Scalar* design_state, const Scalar* plant_params, Scalar* plant_state) {
+inline void plant_state_from_design(const Scalar* design_state, const Scalar* plant_params, Scalar* plant_state) noexcept {
   using std::cos;
   using std::sin;
   const Scalar x1 = design_state[0];
@@ -154,3 +196,33 @@ inline void plant_state_from_design(const Scalar* design_state, const Scalar* pl
 
 }  // namespace chain6_fosmc_bl
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_chain6_fosmc_bl_eval(const double* state, const double* ctrl, const double* params, double* input,
+    double* ctrl_dot) noexcept {
+  lawgen_generated::chain6_fosmc_bl::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_chain6_fosmc_bl_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
+  lawgen_generated::chain6_fosmc_bl::monitors<double>(state, ctrl, params, monitor);
+}
+void lawgen_generated_chain6_fosmc_bl_ctrl_init(const double* params, double* ctrl) noexcept {
+  lawgen_generated::chain6_fosmc_bl::ctrl_init<double>(params, ctrl);
+}
+void lawgen_generated_chain6_fosmc_bl_param_defaults(double* params) noexcept {
+  lawgen_generated::chain6_fosmc_bl::param_defaults<double>(params);
+}
+void lawgen_generated_chain6_fosmc_bl_design_state_from_plant(const double* plant_state, const double* plant_params,
+    double* design_state) noexcept {
+  lawgen_generated::chain6_fosmc_bl::design_state_from_plant<double>(plant_state, plant_params, design_state);
+}
+void lawgen_generated_chain6_fosmc_bl_plant_state_from_design(const double* design_state, const double* plant_params,
+    double* plant_state) noexcept {
+  lawgen_generated::chain6_fosmc_bl::plant_state_from_design<double>(design_state, plant_params, plant_state);
+}
+}
+#endif

@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant furuta: Furuta (rotary inverted) pendulum.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_furuta_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: phi, wphi, theta, wtheta; input[i]: tau.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] Ja = 0.002: arm's moment of inertia about the vertical axis (kg m^2)
 //   params[1] r = 0.15: arm length, axis to the pendulum's pivot (m)
 //   params[2] m = 0.1: pendulum mass (kg)
@@ -19,6 +24,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_FURUTA_FINGERPRINT 0x9ca04e68d16930f4ULL
 
 namespace lawgen_generated {
 
@@ -39,6 +48,24 @@ namespace furuta {
 inline constexpr int kNumStates = 4;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 6;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStatePhi = 0,
+  kStateWphi = 1,
+  kStateTheta = 2,
+  kStateWtheta = 3,
+};
+enum Input : int {
+  kInputTau = 0,
+};
+enum Param : int {
+  kParamJa = 0,
+  kParamR = 1,
+  kParamM = 2,
+  kParamL = 3,
+  kParamJp = 4,
+  kParamG = 5,
+};
 inline constexpr const char* kStateNames[] = { "phi", "wphi", "theta", "wtheta" };
 inline constexpr const char* kInputNames[] = { "tau" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -57,7 +84,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 208
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::cos;
   using std::sin;
   const Scalar wphi = state[1];
@@ -90,5 +117,32 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[3] = Ja*Jp*_tmp10*_tmp9*_tmp6*_tmp0 + _tmp10*_tmp13*_tmp9*_tmp2*_tmp6 + Ja*m*_tmp10*_tmp9*_tmp3*_tmp6*_tmp0 + m*Jp*_tmp10*_tmp9*_tmp8*_tmp6*_tmp0 + Scalar(2)*m*Jp*_tmp10*_tmp13*_tmp9*_tmp3*_tmp6 + Scalar(2)*wphi*wtheta*r*m*l*Jp*_tmp7*_tmp9*_tmp0 + _tmp10*_tmp13*_tmp9*_tmp4*_tmp5*_tmp6 + _tmp10*_tmp9*_tmp8*_tmp4*_tmp3*_tmp6*_tmp0 + Scalar(2)*wphi*wtheta*r*_tmp7*_tmp9*_tmp4*_tmp11*_tmp0 - tau*r*m*l*_tmp9*_tmp6 + Ja*m*l*g*_tmp9*_tmp0 + m*l*Jp*g*_tmp13*_tmp9 + l*g*_tmp9*_tmp8*_tmp4*_tmp0 + g*_tmp13*_tmp9*_tmp4*_tmp11 - _tmp9*_tmp12*_tmp8*_tmp4*_tmp3*_tmp6*_tmp0;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(0.002);
+  params[1] = Scalar(0.15);
+  params[2] = Scalar(0.1);
+  params[3] = Scalar(0.15);
+  params[4] = Scalar(0.00075);
+  params[5] = Scalar(9.81);
+}
+
 }  // namespace furuta
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_furuta_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::furuta::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_furuta_param_defaults(double* params) noexcept {
+  lawgen_generated::furuta::param_defaults<double>(params);
+}
+}
+#endif

@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant inertia_wheel: Inertia-wheel pendulum, Spong, Corke and Lozano 2001.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_inertia_wheel_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: q1, w1, q2, w2; input[i]: tau.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] J1 = 0.0045: pendulum (wheel as a point mass) about the pivot (kg m^2)
 //   params[1] I2 = 3e-05: wheel about its axis (kg m^2)
 //   params[2] mbar = 0.04: m1 lc1 + m2 l1 (kg m)
@@ -17,6 +22,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_INERTIA_WHEEL_FINGERPRINT 0x19bd423c0102ec27ULL
 
 namespace lawgen_generated {
 
@@ -37,6 +46,22 @@ namespace inertia_wheel {
 inline constexpr int kNumStates = 4;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 4;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateQ1 = 0,
+  kStateW1 = 1,
+  kStateQ2 = 2,
+  kStateW2 = 3,
+};
+enum Input : int {
+  kInputTau = 0,
+};
+enum Param : int {
+  kParamJ1 = 0,
+  kParamI2 = 1,
+  kParamMbar = 2,
+  kParamG = 3,
+};
 inline constexpr const char* kStateNames[] = { "q1", "w1", "q2", "w2" };
 inline constexpr const char* kInputNames[] = { "tau" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -55,7 +80,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 15
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::sin;
   const Scalar q1 = state[0];
   const Scalar w1 = state[1];
@@ -73,5 +98,30 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[3] = -mbar*g*_tmp0*_tmp1 + tau/I2 + tau*_tmp0;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(0.0045);
+  params[1] = Scalar(3e-05);
+  params[2] = Scalar(0.04);
+  params[3] = Scalar(9.81);
+}
+
 }  // namespace inertia_wheel
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_inertia_wheel_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::inertia_wheel::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_inertia_wheel_param_defaults(double* params) noexcept {
+  lawgen_generated::inertia_wheel::param_defaults<double>(params);
+}
+}
+#endif

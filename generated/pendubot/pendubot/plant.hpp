@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant pendubot: Pendubot, Spong and Block 1995.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_pendubot_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: q1, w1, q2, w2; input[i]: tau.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] th1 = 0.0308: m1 lc1^2 + m2 l1^2 + I1 (kg m^2)
 //   params[1] th2 = 0.0106: m2 lc2^2 + I2 (kg m^2)
 //   params[2] th3 = 0.0095: m2 l1 lc2 (kg m^2)
@@ -19,6 +24,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_PENDUBOT_FINGERPRINT 0xdfad126808b93f5bULL
 
 namespace lawgen_generated {
 
@@ -39,6 +48,24 @@ namespace pendubot {
 inline constexpr int kNumStates = 4;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 6;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateQ1 = 0,
+  kStateW1 = 1,
+  kStateQ2 = 2,
+  kStateW2 = 3,
+};
+enum Input : int {
+  kInputTau = 0,
+};
+enum Param : int {
+  kParamTh1 = 0,
+  kParamTh2 = 1,
+  kParamTh3 = 2,
+  kParamTh4 = 3,
+  kParamTh5 = 4,
+  kParamG = 5,
+};
 inline constexpr const char* kStateNames[] = { "q1", "w1", "q2", "w2" };
 inline constexpr const char* kInputNames[] = { "tau" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -57,7 +84,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 117
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::cos;
   using std::sin;
   const Scalar q1 = state[0];
@@ -85,5 +112,32 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[3] = -th2*th4*g*_tmp2*_tmp3 - th3*th4*g*_tmp2*_tmp3*_tmp0 + th1*th5*g*_tmp2*_tmp4 + th3*th5*g*_tmp2*_tmp4*_tmp0 + th1*th3*_tmp5*_tmp2*_tmp6 + th2*th3*_tmp5*_tmp2*_tmp6 + Scalar(2)*w1*w2*th2*th3*_tmp2*_tmp6 + Scalar(2)*_tmp5*_tmp2*_tmp1*_tmp0*_tmp6 + Scalar(2)*w1*w2*_tmp2*_tmp1*_tmp0*_tmp6 + tau*th2*_tmp2 + tau*th3*_tmp2*_tmp0 + th2*th3*_tmp2*_tmp7*_tmp6 + _tmp2*_tmp7*_tmp1*_tmp0*_tmp6;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(0.0308);
+  params[1] = Scalar(0.0106);
+  params[2] = Scalar(0.0095);
+  params[3] = Scalar(0.2087);
+  params[4] = Scalar(0.063);
+  params[5] = Scalar(9.81);
+}
+
 }  // namespace pendubot
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_pendubot_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::pendubot::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_pendubot_param_defaults(double* params) noexcept {
+  lawgen_generated::pendubot::param_defaults<double>(params);
+}
+}
+#endif

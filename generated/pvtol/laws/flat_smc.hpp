@@ -4,13 +4,23 @@
 // (`cmake --build build --target regenerate`).
 //
 // Law pvtol.flat_smc: Sliding mode on the flat outputs, sign reaching law.
-// Reads the state of plant pvtol; writes its 2 input(s). Self-contained: needs
-// <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
-// with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Reads the state of plant pvtol; writes its 2 input(s). Self-contained C++17: needs
+// <cmath> only; no heap, no exceptions (every function is noexcept), no branches. Instantiate for
+// float, double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent
+// lookup. C and other languages call the double instantiation through extern "C" entry points
+// (lawgen_generated_pvtol_flat_smc_eval, ...: see the end of the file).
+//
+// ctrl is the law's own state (dynamic extension, adaptive estimates, integrators): eval gives
+// its derivative ctrl_dot and the caller integrates it; ctrl += Ts*ctrl_dot once per sample at a
+// fixed rate is what `lawsim --method sampled:HZ` does. ctrl_init(params, ctrl) starts it.
+//
+// state[i], i = 0, 1, ...: x, vx, y, vy, theta, omega; input[i]: u1, u2;
+// ctrl[i]: ubar, ubard. Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>): the plant's, then
+// the law's own.
 //   params[0] m = 1.0: mass
 //   params[1] J = 1.0: moment of inertia about the roll axis
 //   params[2] g = 1.0: gravitational acceleration (the thesis normalizes; 9.81 also studied)
@@ -22,6 +32,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from other sources or with other --set overrides changes it.
+#define LAWGEN_GENERATED_PVTOL_FLAT_SMC_FINGERPRINT 0xbb3fb64228013a13ULL
 
 namespace lawgen_generated {
 
@@ -44,6 +58,37 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 2;
 inline constexpr int kNumParams = 8;
 inline constexpr int kNumMonitors = 2;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateX = 0,
+  kStateVx = 1,
+  kStateY = 2,
+  kStateVy = 3,
+  kStateTheta = 4,
+  kStateOmega = 5,
+};
+enum Input : int {
+  kInputU1 = 0,
+  kInputU2 = 1,
+};
+enum Param : int {
+  kParamM = 0,
+  kParamJ = 1,
+  kParamG = 2,
+  kParamEps = 3,
+  kParamLambda = 4,
+  kParamK = 5,
+  kParamQ = 6,
+  kParamDelta = 7,
+};
+enum Ctrl : int {
+  kCtrlUbar = 0,
+  kCtrlUbard = 1,
+};
+enum Monitor : int {
+  kMonitorSx = 0,
+  kMonitorSy = 1,
+};
 inline constexpr const char* kCtrlStateNames[] = { "ubar", "ubard" };
 inline constexpr double kCtrlStateInit[] = { 1.0, 0.0 };
 inline constexpr const char* kParamNames[] = { "m", "J", "g", "eps", "lambda", "k", "q", "delta" };
@@ -61,7 +106,7 @@ inline constexpr const char* kMonitorNames[] = { "sx", "sy" };
 ///
 /// Total ops: 107
 template <typename Scalar>
-inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) {
+inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) noexcept {
   using std::copysign;
   using std::cos;
   using std::sin;
@@ -104,7 +149,7 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
 ///
 /// Total ops: 43
 template <typename Scalar>
-inline void monitors(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* monitor) {
+inline void monitors(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* monitor) noexcept {
   using std::cos;
   using std::sin;
   const Scalar x = state[0];
@@ -130,11 +175,47 @@ inline void monitors(const Scalar* state, const Scalar* ctrl, const Scalar* para
 ///
 /// Total ops: 0
 template <typename Scalar>
-inline void ctrl_init(const Scalar* params, Scalar* ctrl) {
+inline void ctrl_init(const Scalar* params, Scalar* ctrl) noexcept {
   const Scalar g = params[2];
   ctrl[0] = g;
   ctrl[1] = Scalar(0);
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(1.0);
+  params[1] = Scalar(1.0);
+  params[2] = Scalar(1.0);
+  params[3] = Scalar(0.1);
+  params[4] = Scalar(0.7);
+  params[5] = Scalar(0.05);
+  params[6] = Scalar(0.5);
+  params[7] = Scalar(0.001);
+}
+
 }  // namespace pvtol_flat_smc
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_pvtol_flat_smc_eval(const double* state, const double* ctrl, const double* params, double* input,
+    double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_flat_smc::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_flat_smc_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
+  lawgen_generated::pvtol_flat_smc::monitors<double>(state, ctrl, params, monitor);
+}
+void lawgen_generated_pvtol_flat_smc_ctrl_init(const double* params, double* ctrl) noexcept {
+  lawgen_generated::pvtol_flat_smc::ctrl_init<double>(params, ctrl);
+}
+void lawgen_generated_pvtol_flat_smc_param_defaults(double* params) noexcept {
+  lawgen_generated::pvtol_flat_smc::param_defaults<double>(params);
+}
+}
+#endif

@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant quadrotor: Planar quadrotor with two rotor thrusts.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_quadrotor_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: x, vx, y, vy, theta, omega; input[i]: F1, F2.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] m = 1.0: mass
 //   params[1] J = 0.02: moment of inertia about the roll axis
 //   params[2] l = 0.2: distance of each rotor from the centre of mass
@@ -17,6 +22,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_QUADROTOR_FINGERPRINT 0xeac980b5e0f9dbf4ULL
 
 namespace lawgen_generated {
 
@@ -37,6 +46,25 @@ namespace quadrotor {
 inline constexpr int kNumStates = 6;
 inline constexpr int kNumInputs = 2;
 inline constexpr int kNumParams = 4;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateX = 0,
+  kStateVx = 1,
+  kStateY = 2,
+  kStateVy = 3,
+  kStateTheta = 4,
+  kStateOmega = 5,
+};
+enum Input : int {
+  kInputF1 = 0,
+  kInputF2 = 1,
+};
+enum Param : int {
+  kParamM = 0,
+  kParamJ = 1,
+  kParamL = 2,
+  kParamG = 3,
+};
 inline constexpr const char* kStateNames[] = { "x", "vx", "y", "vy", "theta", "omega" };
 inline constexpr const char* kInputNames[] = { "F1", "F2" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -57,7 +85,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 22
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::cos;
   using std::sin;
   const Scalar vx = state[1];
@@ -82,5 +110,30 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[5] = -F1*l*_tmp3 + F2*l*_tmp3;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(1.0);
+  params[1] = Scalar(0.02);
+  params[2] = Scalar(0.2);
+  params[3] = Scalar(9.81);
+}
+
 }  // namespace quadrotor
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_quadrotor_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::quadrotor::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_quadrotor_param_defaults(double* params) noexcept {
+  lawgen_generated::quadrotor::param_defaults<double>(params);
+}
+}
+#endif

@@ -4,12 +4,17 @@
 // (`cmake --build build --target regenerate`).
 //
 // Plant tora: TORA (RTAC benchmark), Bupp, Bernstein and Coppola 1998.
-// Self-contained: needs <cmath> only; no heap, no exceptions, no branches. Instantiate for float,
-// double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Self-contained C++17: needs <cmath> only; no heap, no exceptions (every function is noexcept), no
+// branches. Instantiate for float, double, or any Scalar with arithmetic and the <cmath> functions
+// found by argument-dependent lookup. C and other languages call the double instantiation through
+// extern "C" entry points (lawgen_generated_tora_rhs, ...: see the end of the file).
+//
+// state[i], i = 0, 1, ...: x, vx, theta, omega; input[i]: N.
+// Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults):
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>):
 //   params[0] Mc = 1.3608: cart mass (kg)
 //   params[1] mr = 0.096: rotor mass (kg)
 //   params[2] e = 0.0592: eccentricity of the rotor's centre of mass (m)
@@ -18,6 +23,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from another spec or with other --set overrides changes it.
+#define LAWGEN_GENERATED_TORA_FINGERPRINT 0xb5df62dda9f90d48ULL
 
 namespace lawgen_generated {
 
@@ -38,6 +47,23 @@ namespace tora {
 inline constexpr int kNumStates = 4;
 inline constexpr int kNumInputs = 1;
 inline constexpr int kNumParams = 5;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateX = 0,
+  kStateVx = 1,
+  kStateTheta = 2,
+  kStateOmega = 3,
+};
+enum Input : int {
+  kInputN = 0,
+};
+enum Param : int {
+  kParamMc = 0,
+  kParamMr = 1,
+  kParamE = 2,
+  kParamIr = 3,
+  kParamK = 4,
+};
 inline constexpr const char* kStateNames[] = { "x", "vx", "theta", "omega" };
 inline constexpr const char* kInputNames[] = { "N" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
@@ -56,7 +82,7 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 ///
 /// Total ops: 81
 template <typename Scalar>
-inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) {
+inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, Scalar* state_dot) noexcept {
   using std::cos;
   using std::sin;
   const Scalar x = state[0];
@@ -84,5 +110,31 @@ inline void rhs(const Scalar* state, const Scalar* input, const Scalar* params, 
   state_dot[3] = x*mr*e*k*_tmp6*_tmp4 + N*mr*_tmp6 + N*Mc*_tmp6 - _tmp6*_tmp7*_tmp2*_tmp3*_tmp4*_tmp0;
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(1.3608);
+  params[1] = Scalar(0.096);
+  params[2] = Scalar(0.0592);
+  params[3] = Scalar(0.0002175);
+  params[4] = Scalar(186.3);
+}
+
 }  // namespace tora
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_tora_rhs(const double* state, const double* input, const double* params, double* state_dot) noexcept {
+  lawgen_generated::tora::rhs<double>(state, input, params, state_dot);
+}
+void lawgen_generated_tora_param_defaults(double* params) noexcept {
+  lawgen_generated::tora::param_defaults<double>(params);
+}
+}
+#endif

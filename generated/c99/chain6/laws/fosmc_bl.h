@@ -28,6 +28,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_CHAIN6_FOSMC_BL_FINGERPRINT 0x934cf14076f7ae03ULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

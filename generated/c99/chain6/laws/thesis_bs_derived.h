@@ -31,6 +31,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_FINGERPRINT 0x68cea7b54a7b8c3cULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

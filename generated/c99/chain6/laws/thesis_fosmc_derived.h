@@ -27,6 +27,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_DERIVED_FINGERPRINT 0xe04e3d83fb03055bULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -38,6 +38,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_PVTOL_FLAT_BS_FINGERPRINT 0xeae78d35c3320384ULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -32,6 +32,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_PVTOL_FOSMC_BL_FINGERPRINT 0xcf94b48784ff73f1ULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

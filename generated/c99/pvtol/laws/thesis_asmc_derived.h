@@ -33,6 +33,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_PVTOL_THESIS_ASMC_DERIVED_FINGERPRINT 0xdbaacb3442b9261fULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

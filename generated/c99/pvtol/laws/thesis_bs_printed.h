@@ -35,6 +35,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_FINGERPRINT 0xb3966a1e1a6f8c06ULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

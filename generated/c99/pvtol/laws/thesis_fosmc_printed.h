@@ -31,6 +31,10 @@
 
 #include <math.h>
 
+/* What this header was generated from (the fnv1a64 above), for a static check in the code that
+   embeds it: a regeneration from other sources or with other --set overrides changes it. */
+#define LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_PRINTED_FINGERPRINT 0xcf4b2a3a8d922e31ULL
+
 #ifdef __cplusplus
 extern "C" {
 #endif

@@ -4,13 +4,22 @@
 // (`cmake --build build --target regenerate`).
 //
 // Law inertia_wheel.flat_bs: Backstepping on the linearizing output of the inertia-wheel pendulum.
-// Reads the state of plant inertia_wheel; writes its 1 input(s). Self-contained: needs
-// <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
-// with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Reads the state of plant inertia_wheel; writes its 1 input(s). Self-contained C++17: needs
+// <cmath> only; no heap, no exceptions (every function is noexcept), no branches. Instantiate for
+// float, double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent
+// lookup. C and other languages call the double instantiation through extern "C" entry points
+// (lawgen_generated_inertia_wheel_flat_bs_eval, ...: see the end of the file).
+//
+// ctrl is the law's own state (dynamic extension, adaptive estimates, integrators): eval gives
+// its derivative ctrl_dot and the caller integrates it; ctrl += Ts*ctrl_dot once per sample at a
+// fixed rate is what `lawsim --method sampled:HZ` does. ctrl_init(params, ctrl) starts it.
+//
+// state[i], i = 0, 1, ...: q1, w1, q2, w2; input[i]: tau. Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>): the plant's, then
+// the law's own.
 //   params[0] J1 = 0.0045: pendulum (wheel as a point mass) about the pivot (kg m^2)
 //   params[1] I2 = 3e-05: wheel about its axis (kg m^2)
 //   params[2] mbar = 0.04: m1 lc1 + m2 l1 (kg m)
@@ -22,6 +31,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from other sources or with other --set overrides changes it.
+#define LAWGEN_GENERATED_INERTIA_WHEEL_FLAT_BS_FINGERPRINT 0x485e5544bcf81224ULL
 
 namespace lawgen_generated {
 
@@ -44,6 +57,33 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 8;
 inline constexpr int kNumMonitors = 5;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateQ1 = 0,
+  kStateW1 = 1,
+  kStateQ2 = 2,
+  kStateW2 = 3,
+};
+enum Input : int {
+  kInputTau = 0,
+};
+enum Param : int {
+  kParamJ1 = 0,
+  kParamI2 = 1,
+  kParamMbar = 2,
+  kParamG = 3,
+  kParamC1 = 4,
+  kParamC2 = 5,
+  kParamC3 = 6,
+  kParamC4 = 7,
+};
+enum Monitor : int {
+  kMonitorE1 = 0,
+  kMonitorE2 = 1,
+  kMonitorE3 = 2,
+  kMonitorE4 = 3,
+  kMonitorV = 4,
+};
 inline constexpr const char* kParamNames[] = { "J1", "I2", "mbar", "g", "c1", "c2", "c3", "c4" };
 inline constexpr double kParamDefaults[] = { 0.0045, 3e-05, 0.04, 9.81, 2.0, 2.0, 2.0, 2.0 };
 inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive };
@@ -56,7 +96,7 @@ inline constexpr const char* kMonitorNames[] = { "e1", "e2", "e3", "e4", "V" };
 ///
 /// Total ops: 87
 template <typename Scalar>
-inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) {
+inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   using std::cos;
   using std::sin;
   const Scalar q1 = state[0];
@@ -88,7 +128,7 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
 ///
 /// Total ops: 60
 template <typename Scalar>
-inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* monitor) {
+inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* monitor) noexcept {
   using std::cos;
   using std::sin;
   const Scalar q1 = state[0];
@@ -126,8 +166,44 @@ inline void monitors(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* 
 ///
 /// Total ops: 0
 template <typename Scalar>
-inline void ctrl_init(const Scalar* /*params*/, Scalar* /*ctrl*/) {
+inline void ctrl_init(const Scalar* /*params*/, Scalar* /*ctrl*/) noexcept {
+}
+
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(0.0045);
+  params[1] = Scalar(3e-05);
+  params[2] = Scalar(0.04);
+  params[3] = Scalar(9.81);
+  params[4] = Scalar(2.0);
+  params[5] = Scalar(2.0);
+  params[6] = Scalar(2.0);
+  params[7] = Scalar(2.0);
 }
 
 }  // namespace inertia_wheel_flat_bs
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_inertia_wheel_flat_bs_eval(const double* state, const double* ctrl, const double* params, double* input,
+    double* ctrl_dot) noexcept {
+  lawgen_generated::inertia_wheel_flat_bs::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_inertia_wheel_flat_bs_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
+  lawgen_generated::inertia_wheel_flat_bs::monitors<double>(state, ctrl, params, monitor);
+}
+void lawgen_generated_inertia_wheel_flat_bs_ctrl_init(const double* params, double* ctrl) noexcept {
+  lawgen_generated::inertia_wheel_flat_bs::ctrl_init<double>(params, ctrl);
+}
+void lawgen_generated_inertia_wheel_flat_bs_param_defaults(double* params) noexcept {
+  lawgen_generated::inertia_wheel_flat_bs::param_defaults<double>(params);
+}
+}
+#endif

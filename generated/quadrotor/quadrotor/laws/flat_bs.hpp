@@ -4,13 +4,23 @@
 // (`cmake --build build --target regenerate`).
 //
 // Law quadrotor.flat_bs: Backstepping on the flat outputs (x, y), thrust extended twice.
-// Reads the state of plant quadrotor; writes its 2 input(s). Self-contained: needs
-// <cmath> only; no heap, no exceptions, no branches. Instantiate for float, double, or any Scalar
-// with arithmetic and the <cmath> functions found by argument-dependent lookup.
+// Reads the state of plant quadrotor; writes its 2 input(s). Self-contained C++17: needs
+// <cmath> only; no heap, no exceptions (every function is noexcept), no branches. Instantiate for
+// float, double, or any Scalar with arithmetic and the <cmath> functions found by argument-dependent
+// lookup. C and other languages call the double instantiation through extern "C" entry points
+// (lawgen_generated_quadrotor_flat_bs_eval, ...: see the end of the file).
+//
+// ctrl is the law's own state (dynamic extension, adaptive estimates, integrators): eval gives
+// its derivative ctrl_dot and the caller integrates it; ctrl += Ts*ctrl_dot once per sample at a
+// fixed rate is what `lawsim --method sampled:HZ` does. ctrl_init(params, ctrl) starts it.
+//
+// state[i], i = 0, 1, ...: x, vx, y, vy, theta, omega; input[i]: F1, F2;
+// ctrl[i]: T, Td. Index constants (kStateX, kParamG, ...) below.
 // Branch-free object code (no conditional jump; calls into libm are not branches) needs
 // -fno-math-errno: without it GCC and clang guard an inlined sqrt with a jump to set errno.
 //
-// Parameters (params[i], defaults in kParamDefaults): the plant's, then the law's own.
+// Parameters (params[i], defaults in kParamDefaults or param_defaults<Scalar>): the plant's, then
+// the law's own.
 //   params[0] m = 1.0: mass
 //   params[1] J = 0.02: moment of inertia about the roll axis
 //   params[2] l = 0.2: distance of each rotor from the centre of mass
@@ -27,6 +37,10 @@
 #pragma once
 
 #include <cmath>
+
+// What this header was generated from (the fnv1a64 above), for a static_assert in the code that
+// embeds it: a regeneration from other sources or with other --set overrides changes it.
+#define LAWGEN_GENERATED_QUADROTOR_FLAT_BS_FINGERPRINT 0x8555ee9f02445d47ULL
 
 namespace lawgen_generated {
 
@@ -49,6 +63,50 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 2;
 inline constexpr int kNumParams = 13;
 inline constexpr int kNumMonitors = 10;
+// Indices into state[], input[] and params[].
+enum State : int {
+  kStateX = 0,
+  kStateVx = 1,
+  kStateY = 2,
+  kStateVy = 3,
+  kStateTheta = 4,
+  kStateOmega = 5,
+};
+enum Input : int {
+  kInputF1 = 0,
+  kInputF2 = 1,
+};
+enum Param : int {
+  kParamM = 0,
+  kParamJ = 1,
+  kParamL = 2,
+  kParamG = 3,
+  kParamC1 = 4,
+  kParamC2 = 5,
+  kParamC3 = 6,
+  kParamC4 = 7,
+  kParamD1 = 8,
+  kParamD2 = 9,
+  kParamD3 = 10,
+  kParamD4 = 11,
+  kParamDelta = 12,
+};
+enum Ctrl : int {
+  kCtrlT = 0,
+  kCtrlTd = 1,
+};
+enum Monitor : int {
+  kMonitorE1 = 0,
+  kMonitorE2 = 1,
+  kMonitorE3 = 2,
+  kMonitorE4 = 3,
+  kMonitorV = 4,
+  kMonitorBsyE1 = 5,
+  kMonitorBsyE2 = 6,
+  kMonitorBsyE3 = 7,
+  kMonitorBsyE4 = 8,
+  kMonitorBsyV = 9,
+};
 inline constexpr const char* kCtrlStateNames[] = { "T", "Td" };
 inline constexpr double kCtrlStateInit[] = { 9.81, 0.0 };
 inline constexpr const char* kParamNames[] = { "m", "J", "l", "g", "c1", "c2", "c3", "c4", "d1", "d2", "d3", "d4", "delta" };
@@ -66,7 +124,7 @@ inline constexpr const char* kMonitorNames[] = { "e1", "e2", "e3", "e4", "V", "b
 ///
 /// Total ops: 116
 template <typename Scalar>
-inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) {
+inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* input, Scalar* ctrl_dot) noexcept {
   using std::copysign;
   using std::cos;
   using std::sin;
@@ -122,7 +180,7 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
 ///
 /// Total ops: 81
 template <typename Scalar>
-inline void monitors(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* monitor) {
+inline void monitors(const Scalar* state, const Scalar* ctrl, const Scalar* params, Scalar* monitor) noexcept {
   using std::cos;
   using std::sin;
   const Scalar x = state[0];
@@ -171,11 +229,52 @@ inline void monitors(const Scalar* state, const Scalar* ctrl, const Scalar* para
 ///
 /// Total ops: 0
 template <typename Scalar>
-inline void ctrl_init(const Scalar* params, Scalar* ctrl) {
+inline void ctrl_init(const Scalar* params, Scalar* ctrl) noexcept {
   const Scalar g = params[3];
   ctrl[0] = g;
   ctrl[1] = Scalar(0);
 }
 
+/// Fills params[0 .. kNumParams) with the defaults of kParamDefaults, for any Scalar (a float user
+/// converts no double array).
+template <typename Scalar>
+inline void param_defaults(Scalar* params) noexcept {
+  params[0] = Scalar(1.0);
+  params[1] = Scalar(0.02);
+  params[2] = Scalar(0.2);
+  params[3] = Scalar(9.81);
+  params[4] = Scalar(0.5);
+  params[5] = Scalar(0.5);
+  params[6] = Scalar(0.5);
+  params[7] = Scalar(0.5);
+  params[8] = Scalar(0.5);
+  params[9] = Scalar(0.5);
+  params[10] = Scalar(0.5);
+  params[11] = Scalar(0.5);
+  params[12] = Scalar(0.001);
+}
+
 }  // namespace quadrotor_flat_bs
 }  // namespace lawgen_generated
+
+#ifdef LAWGEN_GENERATED_EXTERN_C
+// The double instantiation with C linkage, for a C or other-language host: the names and
+// signatures of the C99 generation's double functions (lawgen generate --lang c99), so a host
+// links either. Defined in the one C++ file that defines LAWGEN_GENERATED_EXTERN_C before
+// including the headers.
+extern "C" {
+void lawgen_generated_quadrotor_flat_bs_eval(const double* state, const double* ctrl, const double* params, double* input,
+    double* ctrl_dot) noexcept {
+  lawgen_generated::quadrotor_flat_bs::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_quadrotor_flat_bs_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
+  lawgen_generated::quadrotor_flat_bs::monitors<double>(state, ctrl, params, monitor);
+}
+void lawgen_generated_quadrotor_flat_bs_ctrl_init(const double* params, double* ctrl) noexcept {
+  lawgen_generated::quadrotor_flat_bs::ctrl_init<double>(params, ctrl);
+}
+void lawgen_generated_quadrotor_flat_bs_param_defaults(double* params) noexcept {
+  lawgen_generated::quadrotor_flat_bs::param_defaults<double>(params);
+}
+}
+#endif
