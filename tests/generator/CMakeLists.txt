@@ -234,3 +234,19 @@ add_executable(extern_c_tests test_extern_c.cpp extern_c_entry_points.cpp $<TARG
 target_include_directories(extern_c_tests PRIVATE ${LAWGEN_GENERATED_DIR})
 target_link_libraries(extern_c_tests PRIVATE GTest::gtest_main lawgen_warnings)
 lawgen_discover_tests(extern_c_tests LABELS "numeric;quick")
+
+# The C99 generation branch-free in machine code, as the C++ one (object_code/): GCC and clang at
+# -O0, -O2 and -O3 with -fno-math-errno.
+foreach(compiler gcc clang)
+  set(cc ${LAWGEN_GCC})
+  if(compiler STREQUAL "clang")
+    set(cc ${LAWGEN_CLANG})
+  endif()
+  if(NOT cc OR NOT LAWGEN_OBJDUMP)
+    continue()
+  endif()
+  add_test(NAME c99_object_code_branch_free_pvtol_${compiler}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c99/check_c99_branch_free.sh ${cc} ${LAWGEN_C99_DIR})
+  set_tests_properties(c99_object_code_branch_free_pvtol_${compiler} PROPERTIES LABELS "symbolic;codegen"
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
