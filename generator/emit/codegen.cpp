@@ -175,12 +175,17 @@ void merge(mstch::map& into, const mstch::map& from) {
   for (const auto& [k, v] : from) into[k] = v;
 }
 
+// "theta [rad]" when the spec gives a unit, else "theta".
+std::string with_unit(const std::string& name, const std::string& unit) {
+  return unit.empty() ? name : name + " [" + unit + "]";
+}
+
 std::vector<std::string> param_doc(const std::vector<const Parameter*>& params) {
   std::vector<std::string> out;
   for (size_t i = 0; i < params.size(); ++i) {
     const Parameter& p = *params[i];
     out.push_back("params[" + std::to_string(i) + "] " + p.name + " = " + double_literal(p.value) +
-                  (p.description.empty() ? "" : ": " + p.description));
+                  (p.unit.empty() ? "" : " " + p.unit) + (p.description.empty() ? "" : ": " + p.description));
   }
   return out;
 }
@@ -268,6 +273,15 @@ mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& p
     defaults.push_back(prm->value);
   }
   const auto states = names_of(p.state), inputs = names_of(p.input);
+  // The doc block's order of state[] and input[], with the units of the spec's [units].
+  auto documented = [&](const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const auto& n : names) {
+      const auto it = p.units.find(n);
+      out.push_back(with_unit(n, it == p.units.end() ? "" : it->second));
+    }
+    return join(out);
+  };
   return mstch::map{{"prefix", t.prefix},
                     {"macro", t.macro()},
                     {"num_states", std::to_string(p.state.size())},
@@ -281,8 +295,8 @@ mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& p
                     {"param_constraints", constraint_list(params)},
                     {"c_param_constraints", c_constraint_list(params, t)},
                     {"param_doc", text_nodes(param_doc(params))},
-                    {"state_list", text_node(join(states))},
-                    {"input_list", text_node(join(inputs))},
+                    {"state_list", text_node(documented(states))},
+                    {"input_list", text_node(documented(inputs))},
                     {"states", index_constants(states, "state", "state", t, cxx, c)},
                     {"inputs", index_constants(inputs, "input", "input", t, cxx, c)},
                     {"params", index_constants(pnames, "param", "parameter", t, cxx, c)},

@@ -5,6 +5,7 @@
 
 #include <ginac/ginac.h>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct Parameter {
   GiNaC::realsymbol symbol;
   double value = 0;  // default
   std::string description;
+  std::string unit;       // `unit = "kg"`, "" when not declared; shown in the generated headers
   bool positive = false;  // must be > 0 (masses, gains)
   bool nonzero = false;   // must be != 0 (eps: the thesis' transforms divide by it)
   Location where;         // where it was declared, for error messages
@@ -48,6 +50,8 @@ struct Plant {
   std::vector<Parameter> params;
   std::vector<GiNaC::ex> rhs;  // d state[i]/dt
   std::vector<std::string> state_latex, input_latex;
+  // [units]: a state's or input's unit ("m", "rad/s", "N"), for the generated headers' doc blocks.
+  std::map<std::string, std::string> units;
 
   // Present when the model was derived from a Lagrangian; the report shows the steps.
   std::shared_ptr<const LagrangeDerivation> lagrange;

@@ -10,6 +10,15 @@ GiNaC::realsymbol declare_symbol(Scope& scope, const std::string& name, const Lo
   return scope.declare(name, latex);
 }
 
+std::string validated_unit(const std::string& text, const Location& where) {
+  if (text.empty() || text.size() > 32) throw SpecError(where, "a unit has 1 to 32 characters");
+  for (const char c : text)
+    if (c < 0x20 || c > 0x7e || c == '\\')
+      throw SpecError(where, "a unit is printable ASCII without backslashes (it goes into comments of generated code)");
+  if (text.find("*/") != std::string::npos) throw SpecError(where, "a unit must not contain '*/'");
+  return text;
+}
+
 Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope, Overrides& overrides,
                          const std::map<std::string, std::string>& fallback_latex, const std::string& law) {
   Parameter p;
@@ -20,6 +29,7 @@ Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope
     TomlTable t = table.table(name);
     p.value = t.number("value");
     p.description = t.optional_string("description").value_or("");
+    if (auto unit = t.optional_string("unit")) p.unit = validated_unit(*unit, t.where("unit"));
     p.positive = t.boolean("positive", false);
     p.nonzero = t.boolean("nonzero", false);
     latex = t.optional_string("latex").value_or("");

@@ -1,6 +1,6 @@
 // Reading parameter declarations, shared by plant specs and recipes:
 //   name = 0.1
-//   name = { value = 0.1, description = "...", positive = true, nonzero = true, latex = "\\epsilon" }
+//   name = { value = 0.1, description = "...", unit = "m", positive = true, nonzero = true, latex = "\\epsilon" }
 //            (optional: check_at = [0.01, 0.1, 1], the range stability verdicts are computed over)
 // A `--set name=value` override replaces the value; the result is validated.
 #pragma once
@@ -25,6 +25,11 @@ Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope
 std::vector<Parameter> read_parameters(TomlTable& table, Scope& scope, Overrides& overrides,
                                        const std::map<std::string, std::string>& latex = {},
                                        const std::string& law = "");
+
+// A unit as a spec writes it ("m", "rad/s", "kg m^2"), checked: printable ASCII, 1 to 32
+// characters, no backslash and no "*/" (it lands in comments of generated code, which it must
+// neither end nor continue). Throws SpecError at `where`.
+std::string validated_unit(const std::string& text, const Location& where);
 
 // Declares a symbol for a name from a spec, with the naming rules and a SpecError at `where`.
 GiNaC::realsymbol declare_symbol(Scope& scope, const std::string& name, const Location& where,

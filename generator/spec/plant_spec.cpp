@@ -164,6 +164,17 @@ Plant read_plant(TomlTable& root, const std::string& label, Scope& scope, Overri
   }
   read_equilibrium(head, p, scope);
   head.finish();
+  if (auto units = root.optional_table("units")) {
+    auto named = [&](const std::vector<GiNaC::realsymbol>& v, const std::string& k) {
+      return std::any_of(v.begin(), v.end(), [&](const GiNaC::realsymbol& s) { return s.get_name() == k; });
+    };
+    for (const auto& k : units->keys_in_file_order()) {
+      if (!named(p.state, k) && !named(p.input, k))
+        throw SpecError(units->where(k), "not a coordinate, velocity, state or input of the plant");
+      p.units[k] = validated_unit(units->string(k), units->where(k));
+    }
+    units->finish();
+  }
 
   for (const auto& s : p.state) p.state_latex.push_back(scope.latex_of(s.get_name()));
   for (const auto& s : p.input) p.input_latex.push_back(scope.latex_of(s.get_name()));

@@ -166,6 +166,9 @@ INSTANTIATE_TEST_SUITE_P(
         // Two names, one index constant: refused before anything is written, in either language.
         BadInput{"index_constant_collision", kSpecs + "/index_collision.toml", "index_collision.toml", "plant mass",
                  "parameter 'K' and parameter 'k' both become the identifier 'kParamK'"},
+        BadInput{"unit_ending_a_comment", kSpecs + "/bad_unit.toml", "bad_unit.toml:", "units.v", "must not contain '*/'"},
+        BadInput{"unit_of_an_unknown_name", kSpecs + "/unit_of_unknown.toml", "unit_of_unknown.toml:", "units.w",
+                 "not a coordinate, velocity, state or input"},
         BadInput{"index_constant_collision_c99", "--lang c99 " + kSpecs + "/index_collision.toml", "index_collision.toml",
                  "plant mass", "both become the identifier"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
@@ -238,7 +241,7 @@ TEST(Cli, SetChangesDefaultsInGeneratedCode) {
 
 TEST(Cli, APlainSetThatSeveralLawsHaveMustNameOne) {
   const fs::path out = fresh_dir("set_ambiguous");
-  const Result r = run("generate " + kSpec + " --set flat_bs.c1=0.8 --out " + out.string());
+  const Result r = run("generate " + kSpec + " --set c1=0.8 --out " + out.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--set: key 'c1': 3 laws have a parameter 'c1' (bs, flat_bs, thesis_bs): name one, as "
                           "--set bs.c1=VALUE"),
@@ -386,6 +389,25 @@ TEST(Cli, TheFingerprintMacroIsTheBannersHashAndFollowsTheOverrides) {
   const auto shipped = banner_and_macro(read_tree(LAWGEN_GENERATED_DIR).at("pvtol/laws/flat_bs.hpp"));
   EXPECT_EQ(changed.second, changed.first);
   EXPECT_NE(changed.second, shipped.second) << "--set flat_bs.c1=0.8 must change flat_bs's fingerprint";
+  fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+// Units are spec data: a parameter's `unit` and the [units] of coordinates, velocities and inputs
+// reach the doc blocks of both languages' headers.
+TEST(Cli, UnitsReachTheHeadersDocBlocks) {
+  const fs::path out = fresh_dir("units");
+  for (const char* lang : {"cxx", "c99"}) {
+    const fs::path folder = out / lang;
+    ASSERT_EQ(run(std::string("generate --lang ") + lang + " " + kSpecs + "/units.toml --out " + folder.string()).code, 0);
+    const std::string text = read_tree(folder).at(std::string("mass/plant.") + (lang == std::string("cxx") ? "hpp" : "h"));
+    EXPECT_NE(text.find("state[i], i = 0, 1, ...: q [m], v [m/s]; input[i]: u [N]."), std::string::npos) << lang << text;
+    EXPECT_NE(text.find("params[0] m = 2.0 kg: the mass"), std::string::npos) << lang;
+    EXPECT_NE(text.find("params[1] k = 0.5 N/m"), std::string::npos) << lang;
+  }
   fs::remove_all(out);
 }
 
