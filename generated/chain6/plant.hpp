@@ -21,7 +21,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from another spec or with other --set overrides changes it.
-#define LAWGEN_GENERATED_CHAIN6_FINGERPRINT 0xbadb8ad61728a092ULL
+#define LAWGEN_GENERATED_CHAIN6_FINGERPRINT 0x37faa0ee99bef9f5ULL
 
 namespace lawgen_generated {
 

@@ -25,7 +25,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from another spec or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_FINGERPRINT 0xabf5c685f9f0ed7bULL
+#define LAWGEN_GENERATED_PVTOL_FINGERPRINT 0xab53ee382de18a23ULL
 
 namespace lawgen_generated {
 

@@ -36,7 +36,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_FLAT_ASMC_FINGERPRINT 0xccae52dc8f957358ULL
+#define LAWGEN_GENERATED_PVTOL_FLAT_ASMC_FINGERPRINT 0xf5b5f6cad074fc19ULL
 
 namespace lawgen_generated {
 

@@ -40,7 +40,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_FLAT_BS_FINGERPRINT 0xeae78d35c3320384ULL
+#define LAWGEN_GENERATED_PVTOL_FLAT_BS_FINGERPRINT 0x2942e9a895cc5825ULL
 
 namespace lawgen_generated {
 

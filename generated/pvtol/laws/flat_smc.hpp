@@ -35,7 +35,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_FLAT_SMC_FINGERPRINT 0xbb3fb64228013a13ULL
+#define LAWGEN_GENERATED_PVTOL_FLAT_SMC_FINGERPRINT 0x20f83615a5cf4690ULL
 
 namespace lawgen_generated {
 

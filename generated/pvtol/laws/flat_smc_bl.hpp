@@ -36,7 +36,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_FINGERPRINT 0xc492d6ff0cc498b1ULL
+#define LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_FINGERPRINT 0xf8504c4d0efbf690ULL
 
 namespace lawgen_generated {
 

@@ -35,7 +35,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_FLAT_STA_FINGERPRINT 0x138b2f6b829a7814ULL
+#define LAWGEN_GENERATED_PVTOL_FLAT_STA_FINGERPRINT 0x5cf717649f770e37ULL
 
 namespace lawgen_generated {
 

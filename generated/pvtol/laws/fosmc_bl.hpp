@@ -33,7 +33,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_FOSMC_BL_FINGERPRINT 0xcf94b48784ff73f1ULL
+#define LAWGEN_GENERATED_PVTOL_FOSMC_BL_FINGERPRINT 0x4cd6ea8d865befd2ULL
 
 namespace lawgen_generated {
 

@@ -35,7 +35,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_FINGERPRINT 0xdbaacb3442b9261fULL
+#define LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_FINGERPRINT 0x2524058c075d10f8ULL
 
 namespace lawgen_generated {
 

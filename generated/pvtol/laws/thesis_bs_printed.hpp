@@ -36,7 +36,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_FINGERPRINT 0xb3966a1e1a6f8c06ULL
+#define LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_FINGERPRINT 0xe87634fc2cc3b34fULL
 
 namespace lawgen_generated {
 

@@ -32,7 +32,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_PRINTED_FINGERPRINT 0xcf4b2a3a8d922e31ULL
+#define LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_PRINTED_FINGERPRINT 0x660f6154cbbf501eULL
 
 namespace lawgen_generated {
 

@@ -25,7 +25,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from another spec or with other --set overrides changes it.
-#define LAWGEN_GENERATED_QUADROTOR_FINGERPRINT 0xeac980b5e0f9dbf4ULL
+#define LAWGEN_GENERATED_QUADROTOR_FINGERPRINT 0xa8c4dd36e5e8f208ULL
 
 namespace lawgen_generated {
 

@@ -40,7 +40,7 @@
 
 // What this header was generated from (the fnv1a64 above), for a static_assert in the code that
 // embeds it: a regeneration from other sources or with other --set overrides changes it.
-#define LAWGEN_GENERATED_QUADROTOR_FLAT_BS_FINGERPRINT 0x8555ee9f02445d47ULL
+#define LAWGEN_GENERATED_QUADROTOR_FLAT_BS_FINGERPRINT 0x1bb664ad1a94ae2aULL
 
 namespace lawgen_generated {
 
