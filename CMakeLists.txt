@@ -12,6 +12,9 @@ endif()
 option(LAWGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LAWGEN_BUILD_TESTS "Build the test suite" ON)
 option(LAWGEN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+# The benchmarks of bench/ need Google Benchmark; without it they are left out.
+find_package(benchmark QUIET)
+option(LAWGEN_BUILD_BENCH "Build the benchmarks of bench/ (needs Google Benchmark)" ${benchmark_FOUND})
 
 # Project-wide warnings; generated code is compiled stricter still in tests/.
 add_library(lawgen_warnings INTERFACE)
@@ -105,4 +108,12 @@ endif()
 if(LAWGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After tests/, so that its smoke tests join theirs; needs the generated registry, as lawsim does.
+if(LAWGEN_BUILD_BENCH AND EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
+  if(NOT benchmark_FOUND)
+    message(FATAL_ERROR "LAWGEN_BUILD_BENCH is ON but Google Benchmark (libbenchmark-dev) was not found")
+  endif()
+  add_subdirectory(bench)
 endif()
