@@ -40,6 +40,7 @@ constexpr int kNc = law::kNumCtrlStates;
 constexpr int kNz = kNx + kNc;
 constexpr double kRk4Step = 1e-3;
 constexpr double kSampleRate = 1000.0;  // Hz
+constexpr double kCheckEarly = 1.0;     // s, an agreement check inside the transient
 using Z = std::array<double, kNz>;
 using X = std::array<double, kNx>;
 
@@ -47,7 +48,7 @@ const std::array<double, law::kNumParams> kLawParams = lawgen_bench::flat_bs_par
 
 // ---- lawgen's runtime ----
 
-lawsim::Summary run_lawgen(lawsim::Method method, const X& x0) {
+lawsim::Summary run_lawgen(lawsim::Method method, const X& x0, double t_end = lawgen_bench::kScenarioEnd) {
   const gen::LawInfo& info = gen::k_pvtol_flat_bs_law;
   const lawsim::LoopDims dims{info.plant->num_states, info.plant->num_inputs, info.num_ctrl_states};
   // The law's parameter vector begins with the plant's.
@@ -55,7 +56,7 @@ lawsim::Summary run_lawgen(lawsim::Method method, const X& x0) {
                           lawsim::BoundLaw{info.eval, kLawParams.data()});
   lawsim::SimOptions opt;
   opt.method = method;
-  opt.t_end = lawgen_bench::kScenarioEnd;
+  opt.t_end = t_end;
   opt.step = kRk4Step;
   opt.rtol = 1e-8;
   opt.atol = 1e-10;
@@ -97,22 +98,22 @@ inline void rk4_step(F&& f, double h, Z& z) {
   for (int i = 0; i < kNz; ++i) z[i] += (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
 }
 
-long steps_of(double rate_or_inverse_step) {
-  return std::lround(lawgen_bench::kScenarioEnd * rate_or_inverse_step);
+long steps_of(double rate_or_inverse_step, double t_end = lawgen_bench::kScenarioEnd) {
+  return std::lround(t_end * rate_or_inverse_step);
 }
 
-Z hand_rk4(const X& x0) {
+Z hand_rk4(const X& x0, double t_end = lawgen_bench::kScenarioEnd) {
   Z z = start_of(x0);
-  const long steps = steps_of(1.0 / kRk4Step);
+  const long steps = steps_of(1.0 / kRk4Step, t_end);
   for (long k = 0; k < steps; ++k) rk4_step(closed_loop, kRk4Step, z);
   return z;
 }
 
 // Zero-order hold: the law once per period, then one RK4 step with its outputs held.
-Z hand_sampled(const X& x0) {
+Z hand_sampled(const X& x0, double t_end = lawgen_bench::kScenarioEnd) {
   Z z = start_of(x0);
   const double period = 1.0 / kSampleRate;
-  const long samples = steps_of(kSampleRate);
+  const long samples = steps_of(kSampleRate, t_end);
   double u[law::kNumInputs], c_dot[kNc];
   const auto held = [&](const Z& y, Z& y_dot) {
     plant::rhs(y.data(), u, kLawParams.data(), y_dot.data());
@@ -219,13 +220,19 @@ BENCHMARK(BM_grid_hand)->Name("grid/hand")->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   std::printf("bench_loop, built with %s\n", LAWGEN_BENCH_FLAGS);
-  const double rk4_gap = require_same_end("rk4", run_lawgen(lawsim::Method::kRk4, lawgen_bench::kFig410Start),
-                                          hand_rk4(lawgen_bench::kFig410Start), 1e-12);
-  double grid_gap = 0.0;
-  for (const X& x0 : grid_starts()) {
-    grid_gap = std::max(grid_gap, require_same_end("grid", run_lawgen(lawsim::Method::kSampled, x0), hand_sampled(x0), 1e-6));
+  // At the end of the runs, and early on, where the states are not yet near 0 and an error of
+  // either loop would not have decayed away.
+  double rk4_gap = 0.0, grid_gap = 0.0;
+  for (const double t_end : {kCheckEarly, lawgen_bench::kScenarioEnd}) {
+    rk4_gap = std::max(rk4_gap, require_same_end("rk4", run_lawgen(lawsim::Method::kRk4, lawgen_bench::kFig410Start, t_end),
+                                                 hand_rk4(lawgen_bench::kFig410Start, t_end), 1e-12));
+    for (const X& x0 : grid_starts()) {
+      grid_gap = std::max(grid_gap, require_same_end("grid", run_lawgen(lawsim::Method::kSampled, x0, t_end),
+                                                     hand_sampled(x0, t_end), 1e-6));
+    }
   }
-  std::printf("agreement at t = %g: rk4 hand-written vs lawgen within %.1e, grid (%zu starts) within %.1e (relative)\n",
-              lawgen_bench::kScenarioEnd, rk4_gap, grid_starts().size(), grid_gap);
+  std::printf("agreement at t = %g and %g: rk4 hand-written vs lawgen within %.1e, grid (%zu starts) within %.1e "
+              "(relative)\n",
+              kCheckEarly, lawgen_bench::kScenarioEnd, rk4_gap, grid_starts().size(), grid_gap);
   return lawgen_bench::run_with_ratios(argc, argv, {{"rk4/lawgen", "rk4/hand"}, {"grid/lawgen", "grid/hand"}});
 }
