@@ -1,9 +1,12 @@
 // One call of the flat_bs law: lawgen's generated eval against the hand-written law
 // (hand_flat_bs.hpp), in double and float, and against the hand-written law with its gain-only
-// coefficients computed once beforehand (hand_prepared: what issue 12's prepare() would give). Built twice (bench/CMakeLists.txt): at -O2 and at
-// -O3 -march=native. The laws are compiled into this file (templates, inlinable), as a user's
-// controller would compile them; the states come from a pool of random ones so that nothing is
-// constant-folded. Before timing, both laws must give the same outputs on those states.
+// coefficients computed once beforehand (hand_prepared: what issue 12's prepare() would give).
+// Built twice (bench/CMakeLists.txt): at -O2 and at -O3 -march=native. The laws are compiled
+// into this file (templates, inlinable), as a user's controller would compile them; the states
+// come from a pool of random ones so that nothing is constant-folded. Before timing, both laws
+// must give the same outputs on those states.
+
+#include <benchmark/benchmark.h>
 
 #include <array>
 #include <cmath>
@@ -11,8 +14,6 @@
 #include <cstdlib>
 #include <random>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "bench/hand_flat_bs.hpp"
 #include "bench/ratio_report.hpp"
@@ -72,7 +73,9 @@ void require_agreement() {
     double u_gen[law::kNumInputs], cd_gen[law::kNumCtrlStates], u_hand[law::kNumInputs], cd_hand[law::kNumCtrlStates];
     law::eval(pool.states[k].data(), pool.ctrls[k].data(), pool.params.data(), u_gen, cd_gen);
     hand_flat_bs::eval(pool.states[k].data(), pool.ctrls[k].data(), pool.params.data(), u_hand, cd_hand);
-    const auto compare = [&](double a, double b) { worst = std::max(worst, std::abs(a - b) / std::max(1.0, std::abs(a))); };
+    const auto compare = [&](double a, double b) {
+      worst = std::max(worst, std::abs(a - b) / std::max(1.0, std::abs(a)));
+    };
     for (int i = 0; i < law::kNumInputs; ++i) compare(u_gen[i], u_hand[i]);
     for (int i = 0; i < law::kNumCtrlStates; ++i) compare(cd_gen[i], cd_hand[i]);
   }
@@ -80,7 +83,8 @@ void require_agreement() {
     std::fprintf(stderr, "bench_law: the hand-written flat_bs differs from the generated one by %g (> 1e-12)\n", worst);
     std::abort();
   }
-  std::printf("agreement: generated and hand-written flat_bs within %.1e (relative) on %zu random states\n", worst, kPool);
+  std::printf("agreement: generated and hand-written flat_bs within %.1e (relative) on %zu random states\n", worst,
+              kPool);
 }
 
 enum class Variant { kGenerated, kHand, kHandPrepared };

@@ -12,15 +12,15 @@
 //              more careful integrator.
 // Before timing, each hand-written loop must end where lawgen's does.
 
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
-
-#include <Eigen/Core>
-#include <benchmark/benchmark.h>
 
 #include "bench/ratio_report.hpp"
 #include "bench/scenario.hpp"
@@ -131,11 +131,12 @@ Z hand_sampled(const X& x0, double t_end = lawgen_bench::kScenarioEnd) {
 double require_same_end(const char* what, const lawsim::Summary& s, const Z& z, double tol) {
   double worst = 0.0;
   for (int i = 0; i < kNx; ++i) {
-    worst = std::max(worst, std::abs(s.final_state[i] - z[static_cast<std::size_t>(i)]) /
-                                std::max(1.0, std::abs(s.final_state[i])));
+    worst = std::max(
+        worst, std::abs(s.final_state[i] - z[static_cast<std::size_t>(i)]) / std::max(1.0, std::abs(s.final_state[i])));
   }
   if (s.termination != lawsim::Termination::kCompleted || !(worst <= tol)) {
-    std::fprintf(stderr, "bench_loop: %s: the hand-written loop ends %g from lawgen's (> %g), or lawgen's run ended early\n",
+    std::fprintf(stderr,
+                 "bench_loop: %s: the hand-written loop ends %g from lawgen's (> %g), or lawgen's run ended early\n",
                  what, worst, tol);
     std::abort();
   }
@@ -192,8 +193,8 @@ void grid_throughput(benchmark::State& st, RunOne&& run_one) {
   for (auto _ : st) {
     for (const X& x0 : starts) run_one(x0);
   }
-  st.counters["traj_per_cpu_s"] =
-      benchmark::Counter(static_cast<double>(st.iterations() * static_cast<long>(starts.size())), benchmark::Counter::kIsRate);
+  st.counters["traj_per_cpu_s"] = benchmark::Counter(
+      static_cast<double>(st.iterations() * static_cast<long>(starts.size())), benchmark::Counter::kIsRate);
 }
 
 void BM_grid_lawgen(benchmark::State& st) {
@@ -224,15 +225,17 @@ int main(int argc, char** argv) {
   // either loop would not have decayed away.
   double rk4_gap = 0.0, grid_gap = 0.0;
   for (const double t_end : {kCheckEarly, lawgen_bench::kScenarioEnd}) {
-    rk4_gap = std::max(rk4_gap, require_same_end("rk4", run_lawgen(lawsim::Method::kRk4, lawgen_bench::kFig410Start, t_end),
-                                                 hand_rk4(lawgen_bench::kFig410Start, t_end), 1e-12));
+    rk4_gap =
+        std::max(rk4_gap, require_same_end("rk4", run_lawgen(lawsim::Method::kRk4, lawgen_bench::kFig410Start, t_end),
+                                           hand_rk4(lawgen_bench::kFig410Start, t_end), 1e-12));
     for (const X& x0 : grid_starts()) {
       grid_gap = std::max(grid_gap, require_same_end("grid", run_lawgen(lawsim::Method::kSampled, x0, t_end),
                                                      hand_sampled(x0, t_end), 1e-6));
     }
   }
-  std::printf("agreement at t = %g and %g: rk4 hand-written vs lawgen within %.1e, grid (%zu starts) within %.1e "
-              "(relative)\n",
-              kCheckEarly, lawgen_bench::kScenarioEnd, rk4_gap, grid_starts().size(), grid_gap);
+  std::printf(
+      "agreement at t = %g and %g: rk4 hand-written vs lawgen within %.1e, grid (%zu starts) within %.1e "
+      "(relative)\n",
+      kCheckEarly, lawgen_bench::kScenarioEnd, rk4_gap, grid_starts().size(), grid_gap);
   return lawgen_bench::run_with_ratios(argc, argv, {{"rk4/lawgen", "rk4/hand"}, {"grid/lawgen", "grid/hand"}});
 }

@@ -36,7 +36,8 @@ struct Coeffs {
 
 template <typename Scalar>
 inline Coeffs<Scalar> prepare(const Scalar* params) {
-  return {chain_coeffs(params[4], params[5], params[6], params[7]), chain_coeffs(params[8], params[9], params[10], params[11])};
+  return {chain_coeffs(params[4], params[5], params[6], params[7]),
+          chain_coeffs(params[8], params[9], params[10], params[11])};
 }
 
 // The law with the gain-only arithmetic done beforehand (by prepare()), as issue 12's item 2

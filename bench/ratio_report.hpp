@@ -3,14 +3,15 @@
 // reference's CPU time per iteration the benchmark took. Nothing here holds a number of its own.
 #pragma once
 
-#include <cstdio>
+#include <benchmark/benchmark.h>
 #include <unistd.h>
+
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 namespace lawgen_bench {
 
@@ -29,8 +30,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
-      if (run.error_occurred || run.run_type != Run::RT_Iteration) continue;
-      seconds_[run.benchmark_name()] = run.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      if (run.error_occurred) continue;
+      const double seconds = run.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      // With --benchmark_repetitions, the median of the repetitions; otherwise the one run.
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") {
+        medians_[run.run_name.str()] = seconds;
+      } else if (run.run_type == Run::RT_Iteration) {
+        singles_[run.run_name.str()] = seconds;
+      }
     }
   }
 
@@ -39,20 +46,29 @@ class RatioReporter : public benchmark::ConsoleReporter {
   int print_ratios(const std::vector<RatioPair>& pairs) const {
     int missing = 0;
     for (const RatioPair& p : pairs) {
-      const auto a = seconds_.find(p.name);
-      const auto b = seconds_.find(p.reference);
-      if (a == seconds_.end() || b == seconds_.end()) {
+      const std::optional<double> a = seconds_of(p.name);
+      const std::optional<double> b = seconds_of(p.reference);
+      if (!a || !b) {
         ++missing;
         continue;
       }
-      std::printf("ratio %s / %s = %.3f\n", p.name.c_str(), p.reference.c_str(), a->second / b->second);
+      std::printf("ratio %s / %s = %.3f\n", p.name.c_str(), p.reference.c_str(), *a / *b);
     }
     std::fflush(stdout);
     return missing == 0 ? 0 : 1;
   }
 
  private:
-  std::map<std::string, double> seconds_;
+  std::optional<double> seconds_of(const std::string& name) const {
+    for (const auto* times : {&medians_, &singles_}) {
+      const auto it = times->find(name);
+      if (it != times->end()) return it->second;
+    }
+    return std::nullopt;
+  }
+
+  std::map<std::string, double> medians_;  // CPU seconds per iteration, by benchmark name
+  std::map<std::string, double> singles_;
 };
 
 // main() of a benchmark binary: runs what the command line selects, then prints the ratios.
