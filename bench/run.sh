@@ -5,15 +5,16 @@
 #
 #   bench/run.sh [BUILD_DIR]      (default: build, as the default preset makes it)
 #
-# Environment: BENCH_MIN_TIME (seconds per benchmark, default 1), BENCH_REPETITIONS (default 3;
-# the table shows the median). Peers: scipy's RK45 (python3-scipy) on the same scenario, after
+# Environment: BENCH_MIN_TIME (CPU seconds per repetition, default 0.5), BENCH_REPETITIONS
+# (default 5; the table shows the median, the repetitions of a binary's benchmarks interleaved at
+# random so that a burst of other load does not fall on one side of a ratio only). Peers: scipy's RK45 (python3-scipy) on the same scenario, after
 # its final state is checked against lawsim's; skipped with a message when absent.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
-min_time=${BENCH_MIN_TIME:-1}
-repetitions=${BENCH_REPETITIONS:-3}
+min_time=${BENCH_MIN_TIME:-0.5}
+repetitions=${BENCH_REPETITIONS:-5}
 binaries=(bench_law_O2 bench_law_O3_native bench_loop)
 
 missing=0
@@ -33,7 +34,8 @@ trap 'rm -rf "$work"' EXIT
 for b in "${binaries[@]}"; do
   echo "run.sh: $b" >&2
   "$build/bench/$b" --benchmark_min_time="$min_time" --benchmark_repetitions="$repetitions" \
-    --benchmark_report_aggregates_only=true --benchmark_out="$work/$b.json" --benchmark_out_format=json \
+    --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
+    --benchmark_out="$work/$b.json" --benchmark_out_format=json \
     | tee "$work/$b.txt" >&2
 done
 
@@ -75,8 +77,11 @@ def load(binary):
         data = json.load(f)
     medians = {}
     for b in data["benchmarks"]:
+        name = b.get("run_name", b["name"])
         if b.get("aggregate_name", "median") == "median":
-            medians[b.get("run_name", b["name"])] = b
+            medians[name] = b
+        elif b.get("aggregate_name") == "cv":
+            spread.append((b["cpu_time"], name))
     return data, medians
 
 def seconds(b, key="cpu_time"):
@@ -84,6 +89,7 @@ def seconds(b, key="cpu_time"):
     return b[key] * scale
 
 rows = []
+spread = []  # (coefficient of variation of the CPU time over the repetitions, benchmark)
 for binary, label in (("bench_law_O2", "-O2"), ("bench_law_O3_native", "-O3 -march=native")):
     _, m = load(binary)
     for scalar in ("double", "float"):
@@ -121,6 +127,10 @@ ctx = data["context"]
 print(f"Measured {ctx['date']} on {ctx['host_name']}: {ctx['num_cpus']} CPUs at {ctx['mhz_per_cpu']} MHz, "
       f"load average {', '.join(f'{x:.2f}' for x in ctx.get('load_avg', []))}; medians of the repetitions, CPU time "
       f"(scipy: the median of 5 runs, CPU time).")
+if spread:
+    cv, name = max(spread)
+    print(f"The CPU time of a benchmark varied by up to {cv * 100:.0f} % (coefficient of variation) between "
+          f"repetitions ({name}).")
 print()
 print("| work | lawgen | reference | lawgen vs reference |")
 print("|---|---|---|---|")
