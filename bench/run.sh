@@ -7,8 +7,10 @@
 #
 # Environment: BENCH_MIN_TIME (CPU seconds per repetition, default 0.5), BENCH_REPETITIONS
 # (default 5; the table shows the median, the repetitions of a binary's benchmarks interleaved at
-# random so that a burst of other load does not fall on one side of a ratio only). Peers: scipy's RK45 (python3-scipy) on the same scenario, after
-# its final state is checked against lawsim's; skipped with a message when absent.
+# random so that a burst of other load does not fall on one side of a ratio only).
+# Peers: scipy's RK45 (python3-scipy) on the same scenario, after its final state is checked
+# against lawsim's; skipped with a message when absent. Octave's ode45, which issue 12 also
+# compares with, has no peer script yet.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -63,7 +65,9 @@ else
   peer_note="scipy: not installed (python3-scipy), skipped"
   echo "run.sh: $peer_note" >&2
 fi
-if ! command -v octave >/dev/null; then
+if command -v octave >/dev/null; then
+  echo "run.sh: Octave is installed, but there is no Octave peer in bench/ yet: not timed" >&2
+else
   echo "run.sh: Octave: not installed, skipped" >&2
 fi
 
