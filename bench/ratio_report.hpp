@@ -49,6 +49,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::optional<double> a = seconds_of(p.name);
       const std::optional<double> b = seconds_of(p.reference);
       if (!a || !b) {
+        std::fprintf(stderr, "no ratio %s / %s: not both of them ran\n", p.name.c_str(), p.reference.c_str());
         ++missing;
         continue;
       }
