@@ -26,6 +26,8 @@ add_library(lawgen_core STATIC
   laws/steps_laws.cpp
   laws/steps_checks.cpp
   laws/steps_structure.cpp
+  laws/steps_lqr.cpp
+  laws/riccati.cpp
   laws/steps_adaptive.cpp
   laws/adaptive.cpp
   laws/recipe_steps.cpp

@@ -84,6 +84,9 @@ struct Derivation {
   std::vector<Parameter> params;         // the recipe's own (gains)
   std::map<std::string, GiNaC::ex> ctrl_init;  // initial values of controller states, in the params (default 0)
   GiNaC::exmap param_values;             // every parameter symbol -> default (plant's and recipe's)
+  // The plant state the law holds, when not the origin (an lqr step's equilibrium): state -> value
+  // in the parameters. The law check linearizes there.
+  GiNaC::exmap operating_point;
 
   void record(const std::string& key, const GiNaC::ex& value) { ledger[key] = value; }
   const GiNaC::ex& quantity(const std::string& key) const;  // throws std::out_of_range listing near keys

@@ -35,6 +35,8 @@ struct Law {
   std::vector<GiNaC::ex> ctrl_rhs;
   std::vector<NamedExpr> monitors;
   std::vector<std::string> definition;  // plain-text lines restating the symbolic definition
+  // The plant state the law holds, when it is not the origin: state -> value in the parameters.
+  GiNaC::exmap operating_point;
 
   // For a law on a design model: the model's state from the true plant's and back (the
   // recipe's coordinate changes), so that a scenario can start both from one initial condition.

@@ -7,6 +7,7 @@
 #include "check/definiteness.hpp"
 #include "check/hurwitz.hpp"
 #include "check/identity.hpp"
+#include "check/structure.hpp"
 #include "emit/math_printer.hpp"
 #include "laws/recipe_steps.hpp"
 #include "laws/thesis_comparison.hpp"
@@ -75,20 +76,29 @@ void closed_loop(const Law& law, std::vector<ex>& states, std::vector<ex>& field
   }
 }
 
-// Linearization of the closed loop at the origin: is the origin an equilibrium, and is it
-// Hurwitz? The switching term of sign() has derivative 0 and is left out (it is recorded); sat()
+// Linearization of the closed loop at the origin (or the law's operating point): is it an
+// equilibrium, and is it Hurwitz? The switching term of sign() has derivative 0 and is left out (it is recorded); sat()
 // is linear near 0; laws with |s|^(1/2) are not differentiable there and are not linearized.
 LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exmap& values) {
   LawCheck c;
   c.law = which;
   c.model = law.plant->name;
-  c.what = "closed-loop linearization at the origin";
+  std::string target = "the origin";
+  if (!law.operating_point.empty()) {
+    target = "the equilibrium ";
+    for (const auto& x : law.plant->state)
+      target += (target.back() == ' ' ? "" : ", ") + x.get_name() + " = " + emit::to_text(printable(law.operating_point.at(x)));
+  }
+  c.what = "closed-loop linearization at " + target;
   std::vector<ex> states, field;
   closed_loop(law, states, field);
-  // The plant at its origin, the controller at its initial state (the hover thrust of a dynamic
-  // extension is g, not 0).
+  // The plant at its origin or operating point, the controller at its initial state (the hover
+  // thrust of a dynamic extension is g, not 0).
   GiNaC::exmap origin;
-  for (const auto& s : states) origin[s] = 0;
+  for (const auto& s : states) {
+    auto it = law.operating_point.find(s);
+    origin[s] = it == law.operating_point.end() ? ex(0) : substitute(it->second, values);
+  }
   for (size_t i = 0; i < law.ctrl_state.size(); ++i)
     origin[law.ctrl_state[i]] = i < law.ctrl_init_expr.size() ? substitute(law.ctrl_init_expr[i], values).normal()
                                                               : ex(exact_value(law.ctrl_init[i]));
@@ -106,7 +116,7 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
   if (!smooth) {
     c.holds = false;
     c.decided = false;
-    c.detail = "not differentiable at the origin (|s|^(1/2) terms); not linearized";
+    c.detail = "not differentiable at " + target + " (|s|^(1/2) terms); not linearized";
     c.verdict = "not linearizable";
     return c;
   }
@@ -117,7 +127,7 @@ LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exm
   }
   if (!offset.empty()) {
     c.holds = false;
-    c.detail = "the origin is not an equilibrium of the closed loop: " + offset + " there";
+    c.detail = target + " is not an equilibrium of the closed loop: " + offset + " there";
     c.verdict = "not an equilibrium";
     return c;
   }
@@ -213,6 +223,7 @@ Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
     law.ctrl_init.push_back(GiNaC::ex_to<GiNaC::numeric>(substitute(init, d.param_values).evalf()).to_double());
   }
   for (const auto& m : d.monitors) law.monitors.push_back({m.name, w.in_plant_terms(m.value)});
+  law.operating_point = d.operating_point;
   return law;
 }
 

@@ -51,7 +51,7 @@ void run_step(StepContext& c, TomlTable& t) {
       {"lyapunov", lyapunov},         {"zero_dynamics", zero_dynamics_step},
       {"lagrangian", lagrangian},     {"linearize", linearize},
       {"unknown", unknown},           {"adaptive", adaptive},
-      {"structure", structure}};
+      {"structure", structure},       {"lqr", lqr}};
   auto it = kinds.find(r.kind);
   if (it == kinds.end()) {
     std::string known;

@@ -29,6 +29,10 @@
 //                   rank), relative degrees, exact feedback linearizability (single input) and its
 //                   linearizing output             -> <name>.rank, .controllable, .det_C, .r.<k>,
 //                                                     .involutive (1, 0; -1 undecided), .output
+//   lqr             q = [diagonal] or q_matrix = [[...]], r or r_matrix, gain_prefix = "k": at the
+//                   plant's equilibrium, u = u_trim - K (x - x_eq) with K = R^-1 B^T P of the Riccati
+//                   equation of the linearization; K's entries become the law's parameters
+//                   <prefix>_<input>_<state>                            -> <name>.K.<i>.<j>, .u.<input>
 #pragma once
 
 #include <map>

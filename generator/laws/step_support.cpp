@@ -1,5 +1,8 @@
 #include "laws/step_support.hpp"
 
+#include "check/identity.hpp"
+#include "check/structure.hpp"
+#include "laws/realize.hpp"
 #include "spec/parameters.hpp"
 #include "symbolic/traverse.hpp"
 
@@ -7,6 +10,16 @@ namespace lawgen::steps {
 
 using GiNaC::ex;
 
+namespace {
+
+bool same_symbols(const std::vector<ex>& a, const std::vector<ex>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (!a[i].is_equal(b[i])) return false;
+  return true;
+}
+
+}  // namespace
 
 emit::SymbolOrder order_of(const StepContext& c) {
   emit::SymbolOrder o;
@@ -92,6 +105,52 @@ std::string monitor_name(const StepContext& c, const std::string& step, const st
   for (const auto& m : c.d.monitors)
     if (m.name == name) return step + "_" + name;
   return name;
+}
+
+// --- the plant at its declared equilibrium (structure, lqr) ----------------------------------
+
+// The inputs' values at the equilibrium: declared ones, the others solved from f(x0, u) = 0.
+GiNaC::exmap equilibrium_point(const StepContext& c, const Plant& p) {
+  GiNaC::exmap point = p.equilibrium;
+  std::vector<ex> free;
+  for (const auto& u : c.d.ws.inputs) {
+    auto it = p.trim.find(u);
+    if (it != p.trim.end()) point[u] = it->second;
+    else free.push_back(u);
+  }
+  std::vector<RequestedEquation> eqs;
+  for (size_t i = 0; i < c.d.ws.states.size(); ++i)
+    eqs.push_back({substitute(substitute(c.d.ws.rhs[i], point), p.trim), 0, symbol_name(c.d.ws.states[i]) + "' = 0"});
+  if (!free.empty()) {
+    const Realization r = realize(eqs, free);
+    if (!r.realizable)
+      throw SpecError(p.equilibrium_where, "not an equilibrium of '" + p.name + "' for any input: " + r.explanation);
+    if (!r.unique)
+      throw SpecError(p.equilibrium_where, "the inputs holding this equilibrium are not unique: declare their values there (" +
+                                               r.explanation + ")");
+    for (size_t j = 0; j < free.size(); ++j) point[free[j]] = r.solution[j].normal();
+  }
+  for (size_t i = 0; i < eqs.size(); ++i)
+    if (!check_identity(substitute(eqs[i].lhs, point), 0).holds)
+      throw SpecError(p.equilibrium_where, "not an equilibrium of '" + p.name + "' with the declared inputs: " +
+                                               symbol_name(c.d.ws.states[i]) + "' = " +
+                                               emit::to_text(printable(substitute(eqs[i].lhs, point).normal())) + " there");
+  return point;
+}
+
+std::string equilibrium_text(const StepContext& c, const GiNaC::exmap& point) {
+  std::string s;
+  for (const auto& x : c.d.ws.states) s += (s.empty() ? "" : ", ") + symbol_name(x) + " = " + emit::to_text(printable(point.at(x)));
+  for (const auto& u : c.d.ws.inputs) s += ", " + symbol_name(u) + " = " + emit::to_text(printable(point.at(u)));
+  return s;
+}
+
+void require_plant_at_equilibrium(const StepContext& c, const TomlTable& t, const std::string& what) {
+  const Plant& p = *c.d.ws.plant;
+  if (p.equilibrium.empty())
+    throw SpecError(t.where("kind"), "plant '" + p.name + "' declares no equilibrium ([plant] equilibrium = { ... })");
+  if (!same_symbols(c.d.ws.states, p.state_ex()) || !same_symbols(c.d.ws.inputs, p.input_ex()))
+    throw SpecError(t.where("kind"), what + " the plant itself: put it before any step that transforms it");
 }
 
 }  // namespace lawgen::steps

@@ -30,6 +30,16 @@ void export_name(StepContext& c, const std::string& name, const GiNaC::ex& value
 // A monitor's name, prefixed with its step's when an earlier step took the plain one.
 std::string monitor_name(const StepContext& c, const std::string& step, const std::string& name);
 
+// The plant at its declared equilibrium, for steps that examine the plant itself (structure, lqr):
+// a SpecError unless it declares one and no step has transformed it yet (`what`: "a structure step
+// examines").
+void require_plant_at_equilibrium(const StepContext& c, const TomlTable& t, const std::string& what);
+// Every state and input -> its value there: the declared trim inputs, the others solved from
+// f(x0, u) = 0 (a SpecError when no input or more than one holds it).
+GiNaC::exmap equilibrium_point(const StepContext& c, const Plant& p);
+// "q1 = 0, w1 = 0, tau = 0".
+std::string equilibrium_text(const StepContext& c, const GiNaC::exmap& point);
+
 // The step kinds (recipe_steps.hpp documents their tables).
 void coordinates(StepContext& c, TomlTable& t, StepRecord& r);
 void inputs(StepContext& c, TomlTable& t, StepRecord& r);
@@ -48,5 +58,6 @@ void lagrangian(StepContext& c, TomlTable& t, StepRecord& r);
 void unknown(StepContext& c, TomlTable& t, StepRecord& r);
 void adaptive(StepContext& c, TomlTable& t, StepRecord& r);
 void structure(StepContext& c, TomlTable& t, StepRecord& r);
+void lqr(StepContext& c, TomlTable& t, StepRecord& r);
 
 }  // namespace lawgen::steps

@@ -53,16 +53,18 @@ std::string points_text(const std::vector<const LawCheck*>& points) {
   return join(at, "; ", "; ");
 }
 
-// What the linearization at the origin says of `lc`'s law on its model, at the defaults and over
+// What the linearization at the origin (or the law's operating point) says of `lc`'s law on its model, at the defaults and over
 // the declared parameter range, e.g. "stabilizes pvtol (linearization at the origin, eps = 0.1,
 // g = 1; over the 8 points of the declared range: Hurwitz at 4 (...), unstable: ... at 4 (...))".
 std::string stability_phrase(const LawCheck& lc) {
   const std::string head = lc.detail.substr(0, lc.detail.find(';'));
   const std::string at = lc.at.empty() ? "" : " at " + lc.at;
-  std::string s = !lc.decided ? "is not decided by its linearization at the origin on " + lc.model + at + " (" + head +
+  // "linearization at the origin", "linearization at the equilibrium q1 = pi/2, ...".
+  const std::string where = lc.what.substr(lc.what.find("linearization"));
+  std::string s = !lc.decided ? "is not decided by its " + where + " on " + lc.model + at + " (" + head +
                                     "): the simulations decide"
-                  : lc.holds  ? "stabilizes " + lc.model + " (linearization at the origin" + at + ")"
-                              : "does not stabilize " + lc.model + " (linearization at the origin" + at + ": " + head + ")";
+                  : lc.holds  ? "stabilizes " + lc.model + " (" + where + at + ")"
+                              : "does not stabilize " + lc.model + " (" + where + at + ": " + head + ")";
   if (!lc.range.empty()) {
     const auto groups = range_groups(lc);
     std::vector<std::string> parts;

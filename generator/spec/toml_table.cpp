@@ -232,6 +232,27 @@ std::vector<double> TomlTable::numbers(const std::string& key) {
   return out;
 }
 
+std::vector<std::vector<double>> TomlTable::number_lists(const std::string& key) {
+  const toml::node& n = require(key);
+  const toml::array* a = n.as_array();
+  if (!a) fail(key, "expected an array of arrays of numbers, found " + type_name(n));
+  std::vector<std::vector<double>> out;
+  for (const auto& row : *a) {
+    const toml::array* r = row.as_array();
+    if (!r) fail(key, "expected an array of arrays of numbers, found an element that is " + type_name(row));
+    out.emplace_back();
+    for (const auto& e : *r) {
+      double v;
+      if (e.is_integer()) v = static_cast<double>(*e.value<int64_t>());
+      else if (e.is_floating_point()) v = *e.value<double>();
+      else fail(key, "expected numbers in the inner arrays, found " + type_name(e));
+      if (!std::isfinite(v)) fail(key, "must hold finite numbers (NaN and infinity are not allowed)");
+      out.back().push_back(v);
+    }
+  }
+  return out;
+}
+
 std::vector<std::vector<std::string>> TomlTable::string_lists(const std::string& key) {
   const toml::node& n = require(key);
   const toml::array* a = n.as_array();

@@ -54,6 +54,7 @@ class TomlTable {
   std::vector<std::string> strings(const std::string& key);
   std::vector<double> numbers(const std::string& key);
   std::vector<std::vector<std::string>> string_lists(const std::string& key);  // [["a", "b"], ["c"]]
+  std::vector<std::vector<double>> number_lists(const std::string& key);       // [[1, 0], [0, 2.5]]
   TomlTable table(const std::string& key);
   std::optional<TomlTable> optional_table(const std::string& key);
   std::vector<TomlTable> tables(const std::string& key);  // an array of tables

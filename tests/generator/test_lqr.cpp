@@ -1,0 +1,152 @@
+// The lqr step (laws/riccati.hpp, laws/steps_lqr.cpp): Riccati solutions known in closed form,
+// refusal of an unstabilizable pair, and the step through the shipped lawgen on a small plant.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "laws/riccati.hpp"
+#include "lawgen_process.hpp"
+
+namespace lawgen {
+namespace {
+
+using Eigen::MatrixXd;
+using lawgen_test::fresh_dir;
+using lawgen_test::read_file;
+using lawgen_test::Result;
+using lawgen_test::run_lawgen;
+namespace fs = std::filesystem;
+
+MatrixXd mat(Eigen::Index rows, Eigen::Index cols, std::initializer_list<double> v) {
+  MatrixXd m(rows, cols);
+  auto it = v.begin();
+  for (Eigen::Index i = 0; i < rows; ++i)
+    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = *it++;
+  return m;
+}
+
+TEST(Riccati, DoubleIntegratorWithUnitWeightsHasGainOneRootThree) {
+  // x1' = x2, x2' = u, Q = I, R = 1: P = [[sqrt 3, 1], [1, sqrt 3]], K = [1, sqrt 3].
+  const RiccatiSolution s = solve_care(mat(2, 2, {0, 1, 0, 0}), mat(2, 1, {0, 1}), MatrixXd::Identity(2, 2), mat(1, 1, {1}));
+  EXPECT_NEAR(s.K(0, 0), 1.0, 1e-12);
+  EXPECT_NEAR(s.K(0, 1), std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(s.P(0, 0), std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(s.P(0, 1), 1.0, 1e-12);
+  EXPECT_NEAR(s.P(1, 1), std::sqrt(3.0), 1e-12);
+  EXPECT_LT(s.relative_residual, 1e-14);
+}
+
+TEST(Riccati, UnstableScalarPlantHasGainOnePlusRootTwo) {
+  // x' = x + u, q = r = 1: 2p - p^2 + 1 = 0, stabilizing root p = 1 + sqrt 2 = K.
+  const RiccatiSolution s = solve_care(mat(1, 1, {1}), mat(1, 1, {1}), mat(1, 1, {1}), mat(1, 1, {1}));
+  EXPECT_NEAR(s.K(0, 0), 1.0 + std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(s.max_closed_loop_real, -std::sqrt(2.0), 1e-12);
+}
+
+TEST(Riccati, WeightedTwoInputPlantMatchesTheScalarFormulaPerChannel) {
+  // Two decoupled channels x_i' = a_i x_i + b_i u_i: p_i = r_i (a_i + sqrt(a_i^2 + b_i^2 q_i / r_i)) / b_i^2.
+  const double a1 = -0.5, b1 = 2, q1 = 3, r1 = 0.25, a2 = 2, b2 = 0.5, q2 = 1, r2 = 4;
+  const RiccatiSolution s = solve_care(mat(2, 2, {a1, 0, 0, a2}), mat(2, 2, {b1, 0, 0, b2}), mat(2, 2, {q1, 0, 0, q2}),
+                                       mat(2, 2, {r1, 0, 0, r2}));
+  const double p1 = r1 * (a1 + std::sqrt(a1 * a1 + b1 * b1 * q1 / r1)) / (b1 * b1);
+  const double p2 = r2 * (a2 + std::sqrt(a2 * a2 + b2 * b2 * q2 / r2)) / (b2 * b2);
+  EXPECT_NEAR(s.K(0, 0), b1 * p1 / r1, 1e-12);
+  EXPECT_NEAR(s.K(1, 1), b2 * p2 / r2, 1e-12);
+  EXPECT_NEAR(s.K(0, 1), 0, 1e-12);
+  EXPECT_NEAR(s.K(1, 0), 0, 1e-12);
+}
+
+TEST(Riccati, UnreachableUnstableModeIsRefusedWithTheReason) {
+  // x1' = x1 (no input reaches it), x2' = u.
+  try {
+    solve_care(mat(2, 2, {1, 0, 0, 0}), mat(2, 1, {0, 1}), MatrixXd::Identity(2, 2), mat(1, 1, {1}));
+    FAIL() << "an unstabilizable pair was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not stabilizable: the mode at eigenvalue 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Riccati, UnreachableStableModeIsNoObstacle) {
+  // x1' = -x1 is not reached but decays: stabilizable; K's first entry is 0.
+  const RiccatiSolution s = solve_care(mat(2, 2, {-1, 0, 0, 0}), mat(2, 1, {0, 1}), MatrixXd::Identity(2, 2), mat(1, 1, {1}));
+  EXPECT_NEAR(s.K(0, 0), 0, 1e-12);
+  EXPECT_NEAR(s.K(0, 1), 1, 1e-12);
+}
+
+// --- through the shipped lawgen ----------------------------------------------------------------
+
+// A double integrator as a spec (a mass pushed by u, at rest at p = 1) and its lqr recipe.
+fs::path double_integrator(const std::string& name, const std::string& weights) {
+  const fs::path dir = fresh_dir(name);
+  fs::create_directories(dir / "recipes");
+  std::ofstream(dir / "di.toml") << R"([plant]
+name = "di"
+title = "double integrator"
+coordinates = ["p"]
+velocities = ["v"]
+inputs = ["u"]
+equilibrium = { p = "1" }
+
+[parameters]
+m = { value = 1.0, positive = true, description = "mass" }
+
+[lagrangian]
+kinetic = "m/2*v^2"
+potential = "0"
+
+[lagrangian.forces]
+p = "u"
+
+[laws]
+recipes = ["recipes/lqr.toml"]
+)";
+  std::ofstream(dir / "recipes" / "lqr.toml") << R"([law]
+name = "lqr"
+title = "LQR"
+
+[model]
+plant = "di"
+
+[[step]]
+kind = "lqr"
+name = "lq"
+)" << weights;
+  return dir;
+}
+
+TEST(LqrStep, DoubleIntegratorLawHasTheKnownGainsAsParametersAndIsHurwitz) {
+  const fs::path dir = double_integrator("lqr_di", "q = [1, 1]\nr = [1]\n");
+  const Result r = run_lawgen("generate " + (dir / "di.toml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string law = read_file(dir / "out" / "di" / "laws" / "lqr.hpp");
+  // K = [1, sqrt 3] as the law's parameter defaults, and u = -K (x - x_eq) around p = 1.
+  EXPECT_NE(law.find("k_u_p"), std::string::npos) << law;
+  EXPECT_NE(law.find("1.7320508075688772"), std::string::npos) << law;
+  const std::string report = read_file(dir / "out" / "report" / "derivation.md");
+  EXPECT_NE(report.find("closed-loop linearization at the equilibrium p = 1, v = 0"), std::string::npos) << report;
+  EXPECT_NE(report.find("Hurwitz"), std::string::npos) << report;
+  fs::remove_all(dir);
+}
+
+TEST(LqrStep, WrongWeightSizeIsABadInput) {
+  const fs::path dir = double_integrator("lqr_bad_q", "q = [1, 1, 1]\nr = [1]\n");
+  const Result r = run_lawgen("check " + (dir / "di.toml").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("lqr.toml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("key 'q': 3 entries for 2 states"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(LqrStep, NegativeInputWeightIsABadInput) {
+  const fs::path dir = double_integrator("lqr_bad_r", "q = [1, 1]\nr = [-1]\n");
+  const Result r = run_lawgen("check " + (dir / "di.toml").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("r must be positive definite"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lawgen
