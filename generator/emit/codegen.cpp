@@ -161,12 +161,27 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
   const auto angles = p.angle_states();
   std::string angle_list;
   for (size_t i = 0; i < angles.size(); ++i) angle_list += (i ? ", " : "") + std::to_string(angles[i]);
+  std::string limited, lows, highs;
+  mstch::array limit_doc;
+  for (const auto& lim : p.limits) {
+    const std::string sep = limited.empty() ? "" : ", ";
+    limited += sep + std::to_string(lim.input);
+    lows += sep + shortest(lim.lo);
+    highs += sep + shortest(lim.hi);
+    limit_doc.push_back(text_node(p.input[lim.input].get_name() + " in [" + shortest(lim.lo) + ", " + shortest(lim.hi) + "]"));
+  }
   mstch::map ctx{{"namespace", p.name},
                  {"title", text_node(p.title)},
                  {"num_states", std::to_string(p.state.size())},
                  {"num_angle_states", std::to_string(angles.size())},
                  {"has_angle_states", !angles.empty()},
                  {"angle_states", angle_list},
+                 {"num_limits", std::to_string(p.limits.size())},
+                 {"has_limits", !p.limits.empty()},
+                 {"limited_inputs", limited},
+                 {"limit_lows", lows},
+                 {"limit_highs", highs},
+                 {"limit_doc", limit_doc},
                  {"num_inputs", std::to_string(p.input.size())},
                  {"num_params", std::to_string(p.params.size())},
                  {"has_params", !p.params.empty()},
@@ -278,7 +293,8 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
                                 {"name", text_node(p.name)},
                                 {"title", text_node(p.title)},
                                 {"has_params", !p.params.empty()},
-                                {"has_angle_states", !p.angle_states().empty()}});
+                                {"has_angle_states", !p.angle_states().empty()},
+                                {"has_limits", !p.limits.empty()}});
   }
   for (const auto& l : project.laws) {
     includes.push_back(law_header(l));

@@ -58,6 +58,14 @@ struct Plant {
   GiNaC::exmap trim;  // inputs with a declared value there
   Location equilibrium_where;
 
+  // Actuator limits ([limits] name = [lo, hi]): what the plant can receive, lo < hi, both finite;
+  // in input order, inputs without a limit left out. A simulator saturates the law's command.
+  struct InputLimit {
+    size_t input = 0;  // index in `input`
+    double lo = 0, hi = 0;
+  };
+  std::vector<InputLimit> limits;
+
   const Parameter* find_param(const std::string& name) const;
   GiNaC::lst param_symbols() const;
   // {parameter symbol -> exact default value}

@@ -70,6 +70,22 @@ void read_equilibrium(TomlTable& head, Plant& p, const Scope& scope) {
   eq->finish();
 }
 
+// [limits] name = [lo, hi]: an actuator's range, for every input that has one.
+void read_limits(TomlTable& root, Plant& p) {
+  auto lim = root.optional_table("limits");
+  if (!lim) return;
+  for (const auto& k : lim->keys_in_file_order()) {
+    const auto u = std::find_if(p.input.begin(), p.input.end(), [&](const GiNaC::realsymbol& s) { return s.get_name() == k; });
+    if (u == p.input.end()) throw SpecError(lim->where(k), "'" + k + "' is not an input of the plant");
+    const std::vector<double> range = lim->numbers(k);
+    if (range.size() != 2) throw SpecError(lim->where(k), "expected [lo, hi], two numbers, found " + std::to_string(range.size()));
+    if (!(range[0] < range[1])) throw SpecError(lim->where(k), "the lower limit must be below the upper one");
+    p.limits.push_back({static_cast<size_t>(u - p.input.begin()), range[0], range[1]});
+  }
+  lim->finish();
+  std::sort(p.limits.begin(), p.limits.end(), [](const auto& a, const auto& b) { return a.input < b.input; });
+}
+
 }  // namespace
 
 Plant read_plant(TomlTable& root, const std::string& label, Scope& scope, Overrides& overrides) {
@@ -164,6 +180,7 @@ Plant read_plant(TomlTable& root, const std::string& label, Scope& scope, Overri
   }
   read_equilibrium(head, p, scope);
   head.finish();
+  read_limits(root, p);
 
   for (const auto& s : p.state) p.state_latex.push_back(scope.latex_of(s.get_name()));
   for (const auto& s : p.input) p.input_latex.push_back(scope.latex_of(s.get_name()));

@@ -30,6 +30,7 @@
 #include "registry.hpp"
 #include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
+#include "simulation/input_limits.hpp"
 #include "simulation/simulate.hpp"
 #include "simulation/summary.hpp"
 
@@ -94,7 +95,8 @@ template <class... Sink>
 lawsim::Summary run_once(const Request& r, Sink&&... sink) {
   const gen::LawInfo& law = *r.law;
   const lawsim::LoopDims dims{law.plant->num_states, law.plant->num_inputs, law.num_ctrl_states};
-  lawsim::ClosedLoop loop(dims, BoundPlant{law.plant->rhs, r.plant_params.data()}, BoundLaw{law.eval, r.law_params.data()});
+  lawsim::SaturatedPlant plant(BoundPlant{law.plant->rhs, r.plant_params.data()}, dims.inputs, r.sim.limits);
+  lawsim::ClosedLoop loop(dims, plant, BoundLaw{law.eval, r.law_params.data()});
   return lawsim::simulate(loop, r.sim, r.x0, r.c0, std::forward<Sink>(sink)...);
 }
 
@@ -175,6 +177,7 @@ int run(int argc, char** argv) {
   auto* csv = app.add_option("--csv", cl.csv, "Write the trajectory: t, states, inputs, controller states, monitors")
                   ->type_name("FILE");
   app.add_flag("--json", cl.json, "Print the summary as JSON instead of text");
+  app.add_flag("--no-limits", cl.no_limits, "Do not saturate the plant's inputs to its actuator limits");
   auto* repeat = app.add_option("--repeat", cl.repeat,
                                 "Time N runs and report the wall time per run (with --csv, one more run records)")
                      ->type_name("N");

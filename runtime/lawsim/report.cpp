@@ -70,6 +70,13 @@ void print_text(const Request& r, const lawsim::Summary& s, const std::optional<
   if (s.settling_time) fmt::print(", settled from t = {:.6g}", *s.settling_time);
   if (s.divergence_time) fmt::print(", diverged at t = {:.6g}", *s.divergence_time);
   fmt::print("\n  peak |u|: {}\n", named_list(names_of(plant.input_names, plant.num_inputs), s.peak_abs_input));
+  if (!r.sim.limits.empty()) {
+    std::vector<std::string> items;
+    for (const auto& l : r.sim.limits)
+      items.push_back(fmt::format("{} in [{:.6g}, {:.6g}] {:.4g}% of the time", plant.input_names[l.input], l.lo, l.hi,
+                                  100 * s.saturated_fraction[l.input]));
+    fmt::print("  saturated: {}\n", join(items));
+  }
   fmt::print("  max |x|: {}\n", named_list(names_of(plant.state_names, plant.num_states), s.max_abs_state));
   fmt::print("  {} steps ({} rejected), {} plant evaluations, {} law evaluations\n", s.accepted_steps, s.rejected_steps,
              s.rhs_evals, s.law_evals);

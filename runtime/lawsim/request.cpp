@@ -181,6 +181,9 @@ Request check(const CommandLine& cl) {
   r.sim.max_steps = parse_count("--max-steps", cl.max_steps);
   r.sim.divergence_bound = parse_positive("--divergence-bound", cl.divergence_bound);
   r.sim.angle_states.assign(plant.angle_states, plant.angle_states + plant.num_angle_states);
+  if (!cl.no_limits)
+    for (int k = 0; k < plant.num_limited_inputs; ++k)
+      r.sim.limits.push_back({plant.limited_inputs[k], plant.input_min[k], plant.input_max[k]});
   if (cl.repeat_given) {
     const long repeat = parse_count("--repeat", cl.repeat);
     if (repeat > 1'000'000) usage_error("--repeat: at most 1000000 runs, got '{}'", cl.repeat);

@@ -50,6 +50,7 @@ struct CommandLine {
   std::string repeat;
   std::string csv;
   bool json = false;
+  bool no_limits = false;  // the plant receives the law's command unsaturated
   bool ic_given = false;
   bool ctrl_ic_given = false;
   bool repeat_given = false;

@@ -29,7 +29,7 @@ inline void write_named_values(JsonWriter& json, const std::vector<std::string>&
 // final_state, final_state_norm, settled, settling_time, settled_modulo_turns,
 // settling_time_modulo_turns, diverged, divergence_time, attitudes (per angle state: name,
 // max_abs, final, tail_min, tail_max, tail_max_abs_wrapped), stall_mean_step, peak_abs_input,
-// max_abs_state, accepted_steps, rejected_steps, rhs_evals, law_evals.
+// saturated_fraction, max_abs_state, accepted_steps, rejected_steps, rhs_evals, law_evals.
 inline void write_summary(JsonWriter& json, const Summary& s, const std::vector<std::string>& state_names,
                           const std::vector<std::string>& input_names) {
   json.begin_object();
@@ -59,6 +59,8 @@ inline void write_summary(JsonWriter& json, const Summary& s, const std::vector<
   json.key("stall_mean_step").number(s.stall_mean_step);
   json.key("peak_abs_input");
   write_named_values(json, input_names, s.peak_abs_input);
+  json.key("saturated_fraction");
+  write_named_values(json, input_names, s.saturated_fraction);
   json.key("max_abs_state");
   write_named_values(json, state_names, s.max_abs_state);
   json.key("accepted_steps").integer(s.accepted_steps);

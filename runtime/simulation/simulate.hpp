@@ -57,6 +57,9 @@ struct SimOptions {
   double settle_threshold = 1e-3;
   double divergence_bound = 1e6;
   std::vector<int> angle_states;  // the plant's angle states (PlantInfo::angle_states), for classify()
+  // The actuator limits the loop's plant saturates to (SaturatedPlant, input_limits.hpp), for the
+  // summary's saturated fractions; the loop itself is not changed by them.
+  InputLimits limits;
 };
 
 // Throws std::invalid_argument naming the first field that is out of range (non-finite values
@@ -215,11 +218,15 @@ Summary simulate(Loop& loop, const SimOptions& opt, const Eigen::VectorXd& x0, c
   for (const int i : opt.angle_states) {
     if (i < 0 || i >= dims.states) throw std::invalid_argument("simulate: an angle state is not a plant state");
   }
+  for (const auto& l : opt.limits) {
+    if (l.input < 0 || l.input >= dims.inputs || !(l.lo < l.hi))
+      throw std::invalid_argument("simulate: an input limit is not a plant input's, or its range is empty");
+  }
   Eigen::VectorXd z0(dims.states + dims.ctrl_states);
   z0 << x0, c0;
   const double duration = opt.t_end - opt.t0;
   SummaryTracker tracker(dims.states, dims.inputs, opt.settle_threshold, opt.divergence_bound, opt.angle_states,
-                         opt.t_end - kTailFraction * duration);
+                         opt.t_end - kTailFraction * duration, opt.limits);
 
   Termination termination;
   StepperStats stats;

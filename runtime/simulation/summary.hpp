@@ -19,6 +19,8 @@
 
 #include <Eigen/Core>
 
+#include "simulation/input_limits.hpp"
+
 namespace lawsim {
 
 inline constexpr double kPi = 3.14159265358979323846;
@@ -73,6 +75,9 @@ struct Summary {
   // The time of the first point found divergent; set exactly when termination == kDiverged.
   std::optional<double> divergence_time;
   Eigen::VectorXd peak_abs_input;     // max |u_i| per input
+  // Per input, the fraction of the run's time its command was outside its actuator limits (the
+  // actuator saturated), held from each point to the next; 0 for an input without limits.
+  Eigen::VectorXd saturated_fraction;
   Eigen::VectorXd max_abs_state;      // max |x_i| per plant state
   long accepted_steps = 0;
   long rejected_steps = 0;
@@ -136,11 +141,14 @@ class SummaryTracker {
  public:
   // `settle_threshold` and `divergence_bound` apply to the Euclidean norm of the plant state;
   // `angle_states` are the indices of its angle states (each < num_states), `tail_start` where
-  // the run's last part begins.
+  // the run's last part begins, `limits` the actuators' (for the saturated fractions).
   SummaryTracker(Eigen::Index num_states, Eigen::Index num_inputs, double settle_threshold, double divergence_bound,
                  const std::vector<int>& angle_states = {},
-                 double tail_start = std::numeric_limits<double>::infinity())
-      : band_(settle_threshold),
+                 double tail_start = std::numeric_limits<double>::infinity(), InputLimits limits = {})
+      : limits_(std::move(limits)),
+        saturated_time_(Eigen::VectorXd::Zero(num_inputs)),
+        saturated_(Eigen::ArrayXd::Zero(num_inputs)),
+        band_(settle_threshold),
         wrapped_band_(settle_threshold),
         divergence_bound_(divergence_bound),
         tail_start_(tail_start),
@@ -157,6 +165,12 @@ class SummaryTracker {
   bool observe(double t, const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& c,
                const Eigen::Ref<const Eigen::VectorXd>& u) {
     const double norm = x.norm();
+    if (seen_any_) saturated_time_ += (t - last_t_) * saturated_.matrix();
+    else first_t_ = t;
+    seen_any_ = true;
+    last_t_ = t;
+    saturated_.setZero();
+    for (const auto& l : limits_) saturated_[l.input] = (u[l.input] < l.lo || u[l.input] > l.hi) ? 1.0 : 0.0;
     for (Eigen::Index i = 0; i < x.size(); ++i) max_abs_state_[i] = std::max(max_abs_state_[i], std::abs(x[i]));
     for (Eigen::Index i = 0; i < u.size(); ++i) peak_abs_input_[i] = std::max(peak_abs_input_[i], std::abs(u[i]));
 
@@ -197,11 +211,19 @@ class SummaryTracker {
     s.attitudes = attitudes_;
     if (termination == Termination::kDiverged) s.divergence_time = divergence_time_;
     s.peak_abs_input = peak_abs_input_;
+    const double duration = last_t_ - first_t_;
+    s.saturated_fraction = duration > 0 ? Eigen::VectorXd(saturated_time_ / duration)
+                                        : Eigen::VectorXd::Zero(saturated_time_.size());
     s.max_abs_state = max_abs_state_;
     return s;
   }
 
  private:
+  InputLimits limits_;
+  Eigen::VectorXd saturated_time_;  // per input, the time spent saturated so far
+  Eigen::ArrayXd saturated_;        // per input, 1 when the last point's command was saturated
+  bool seen_any_ = false;
+  double first_t_ = 0.0, last_t_ = 0.0;
   detail::BandEntry band_;
   detail::BandEntry wrapped_band_;  // of x with its angles wrapped
   double divergence_bound_;

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "simulation/closed_loop.hpp"
+#include "simulation/input_limits.hpp"
 #include "simulation/simulate.hpp"
 
 namespace {
@@ -124,6 +125,41 @@ TEST(Sampled, AnInstantWithinRoundoffOfTheEndIsTheEnd) {
   const Summary s = lawsim::simulate(loop, opt, vec({1.0}), VectorXd());
   EXPECT_EQ(s.law_evals, 3);
   EXPECT_EQ(s.final_time, 0.9);
+}
+
+TEST(Sampled, ALimitedActuatorSaturatesWhatThePlantReceivesNotTheRecordedCommand) {
+  // x' = u, u = -10 x, |u| <= 0.95, sampled at 100 Hz from x = 1: while 10 x > 0.95 the plant
+  // receives -0.95, so x_k = 1 - 0.0095 k for k = 0..95 (x_95 = 0.0975, x_96 = 0.088); then
+  // x_{k+1} = 0.9 x_k for the remaining 104 periods. Saturated 96 of 200 periods: 48% of the time.
+  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -10.0 * x[0]; };
+  SimOptions opt = options(Method::kSampled, 2.0);
+  opt.sample_rate = 100.0;
+  opt.limits = {{0, -0.95, 0.95}};
+  ClosedLoop loop(LoopDims{1, 1, 0}, lawsim::SaturatedPlant(integrator_plant, 1, opt.limits), law);
+  const Summary s = lawsim::simulate(loop, opt, vec({1.0}), VectorXd());
+  ASSERT_EQ(s.termination, Termination::kCompleted);
+  EXPECT_NEAR(s.final_state[0], 0.088 * std::pow(0.9, 104), 1e-12);
+  EXPECT_NEAR(s.saturated_fraction[0], 0.48, 1e-12);
+  EXPECT_EQ(s.peak_abs_input[0], 10.0);  // the law's command, as recorded
+
+  // Without limits: x_{k+1} = 0.9 x_k throughout, never saturated.
+  SimOptions free = opt;
+  free.limits.clear();
+  ClosedLoop unlimited(LoopDims{1, 1, 0}, lawsim::SaturatedPlant(integrator_plant, 1, free.limits), law);
+  const Summary f = lawsim::simulate(unlimited, free, vec({1.0}), VectorXd());
+  EXPECT_NEAR(f.final_state[0], std::pow(0.9, 200), 1e-12);
+  EXPECT_EQ(f.saturated_fraction[0], 0.0);
+}
+
+TEST(Sampled, ALimitOnAnInputThePlantHasNotIsRefused) {
+  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
+  SimOptions opt = options(Method::kSampled, 1.0);
+  opt.sample_rate = 10.0;
+  opt.limits = {{1, -1.0, 1.0}};
+  EXPECT_THROW(lawsim::simulate(loop, opt, vec({1.0}), VectorXd()), std::invalid_argument);
+  opt.limits = {{0, 1.0, -1.0}};
+  EXPECT_THROW(lawsim::simulate(loop, opt, vec({1.0}), VectorXd()), std::invalid_argument);
 }
 
 TEST(Sampled, HoldsTheInputBetweenSamples) {
