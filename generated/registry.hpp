@@ -44,7 +44,8 @@ inline constexpr PlantInfo k_pvtol_plant = {
     pvtol::kStateNames, pvtol::kInputNames,
     pvtol::kParamNames, pvtol::kParamDefaults, pvtol::kParamConstraints,
     &pvtol::rhs<double>,
-    pvtol::kNumAngleStates, pvtol::kAngleStates};
+    pvtol::kNumAngleStates, pvtol::kAngleStates,
+    pvtol::kNumLimitedInputs, nullptr, nullptr, nullptr};
 
 inline constexpr PlantInfo k_chain6_plant = {
     "chain6", "6th-order integrator chain x1' = x2, ..., x6' = u2",
@@ -52,7 +53,8 @@ inline constexpr PlantInfo k_chain6_plant = {
     chain6::kStateNames, chain6::kInputNames,
     nullptr, nullptr, nullptr,
     &chain6::rhs<double>,
-    chain6::kNumAngleStates, nullptr};
+    chain6::kNumAngleStates, nullptr,
+    chain6::kNumLimitedInputs, nullptr, nullptr, nullptr};
 
 inline constexpr LawInfo k_chain6_bs_law = {
     "chain6.bs", "Recursive backstepping, unit gains (design model of thesis section 3.3)", &k_chain6_plant,

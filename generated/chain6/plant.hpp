@@ -37,6 +37,8 @@ inline constexpr const char* kStateNames[] = { "x1", "x2", "x3", "x4", "x5", "x6
 inline constexpr const char* kInputNames[] = { "u2" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
 inline constexpr int kNumAngleStates = 0;
+// The inputs with actuator limits, and each one's range [kInputMin[k], kInputMax[k]].
+inline constexpr int kNumLimitedInputs = 0;
 
 /// State equations of chain6, state_dot = f(state, input; params).
 ///   x1' = x2

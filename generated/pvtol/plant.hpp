@@ -42,6 +42,8 @@ inline constexpr const char* kInputNames[] = { "u1", "u2" };
 // The states the dynamics see only through their sine and cosine: angles, 2 pi-periodic.
 inline constexpr int kNumAngleStates = 1;
 inline constexpr int kAngleStates[] = { 4 };
+// The inputs with actuator limits, and each one's range [kInputMin[k], kInputMax[k]].
+inline constexpr int kNumLimitedInputs = 0;
 inline constexpr const char* kParamNames[] = { "m", "J", "g", "eps" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0, 1.0, 0.1 };
 inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kNone, ParamConstraint::kNonzero };

@@ -54,6 +54,12 @@ struct PlantInfo {
   // a simulator tells a full roll from a displacement by them. nullptr when there is none.
   int num_angle_states;
   const int* angle_states;
+  // Actuator limits: the limited inputs and each one's range [input_min[k], input_max[k]]
+  // (the spec's [limits]); a simulator saturates what the plant receives. nullptr when none.
+  int num_limited_inputs;
+  const int* limited_inputs;
+  const double* input_min;
+  const double* input_max;
 };
 
 struct LawInfo {

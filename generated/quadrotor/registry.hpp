@@ -26,7 +26,8 @@ inline constexpr PlantInfo k_quadrotor_plant = {
     quadrotor::kStateNames, quadrotor::kInputNames,
     quadrotor::kParamNames, quadrotor::kParamDefaults, quadrotor::kParamConstraints,
     &quadrotor::rhs<double>,
-    quadrotor::kNumAngleStates, quadrotor::kAngleStates};
+    quadrotor::kNumAngleStates, quadrotor::kAngleStates,
+    quadrotor::kNumLimitedInputs, nullptr, nullptr, nullptr};
 
 inline constexpr LawInfo k_quadrotor_flat_bs_law = {
     "quadrotor.flat_bs", "Backstepping on the flat outputs (x, y), thrust extended twice", &k_quadrotor_plant,

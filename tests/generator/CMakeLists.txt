@@ -13,6 +13,7 @@ add_executable(generator_tests
   test_adaptive.cpp
   test_derivation_json.cpp
   test_structure.cpp
+  test_lqr.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
 target_include_directories(generator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)  # json_parse.hpp
@@ -28,9 +29,9 @@ lawgen_discover_tests(generator_tests LABELS symbolic)
 # Per generated project (its folder and its spec): every generated function against GiNaC, and
 # the headers compiling stand-alone under the strictest warnings, for float and double.
 function(lawgen_generated_project_tests name folder spec)
-  add_executable(generated_numeric_${name} test_generated_numeric.cpp)
+  add_executable(generated_numeric_${name} test_generated_numeric.cpp test_generated_lqr.cpp)
   target_link_libraries(generated_numeric_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
-  target_include_directories(generated_numeric_${name} PRIVATE ${folder})
+  target_include_directories(generated_numeric_${name} PRIVATE ${folder} ${PROJECT_SOURCE_DIR}/runtime)
   target_compile_definitions(generated_numeric_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
   lawgen_discover_tests(generated_numeric_${name} PREFIX "${name}." LABELS numeric)
   foreach(scalar float double)
@@ -46,8 +47,10 @@ endfunction()
 
 lawgen_generated_project_tests(pvtol ${LAWGEN_GENERATED_DIR} ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml)
 lawgen_generated_project_tests(quadrotor ${LAWGEN_GENERATED_DIR}/quadrotor ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml)
-lawgen_generated_project_tests(inertia_wheel ${LAWGEN_GENERATED_DIR}/inertia_wheel
-                               ${LAWGEN_EXAMPLES_DIR}/inertia_wheel/inertia_wheel.toml)
+# The benchmark plants (each with an LQR law, test_generated_lqr.cpp).
+foreach(plant inertia_wheel cartpole acrobot pendubot tora ball_beam furuta)
+  lawgen_generated_project_tests(${plant} ${LAWGEN_GENERATED_DIR}/${plant} ${LAWGEN_EXAMPLES_DIR}/${plant}/${plant}.toml)
+endforeach()
 
 # Branch-free machine code (generator/emit/cxx_printer.hpp): every generated function of a
 # project, compiled by GCC and by clang for float and double at -O0, -O2 and -O3, disassembled;

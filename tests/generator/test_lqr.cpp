@@ -79,7 +79,7 @@ TEST(Riccati, UnreachableStableModeIsNoObstacle) {
 // --- through the shipped lawgen ----------------------------------------------------------------
 
 // A double integrator as a spec (a mass pushed by u, at rest at p = 1) and its lqr recipe.
-fs::path double_integrator(const std::string& name, const std::string& weights) {
+fs::path double_integrator(const std::string& name, const std::string& weights, const std::string& limits = "") {
   const fs::path dir = fresh_dir(name);
   fs::create_directories(dir / "recipes");
   std::ofstream(dir / "di.toml") << R"([plant]
@@ -102,7 +102,7 @@ p = "u"
 
 [laws]
 recipes = ["recipes/lqr.toml"]
-)";
+)" << limits;
   std::ofstream(dir / "recipes" / "lqr.toml") << R"([law]
 name = "lqr"
 title = "LQR"
@@ -147,6 +147,51 @@ TEST(LqrStep, NegativeInputWeightIsABadInput) {
   EXPECT_NE(r.output.find("r must be positive definite"), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
+
+// --- actuator limits ([limits] in the spec) -----------------------------------------------------
+
+TEST(Limits, AreCarriedIntoThePlantHeaderAndPlantInfo) {
+  const fs::path dir = double_integrator("limits_ok", "q = [1, 1]\nr = [1]\n", "\n[limits]\nu = [-0.5, 2]\n");
+  const Result r = run_lawgen("generate " + (dir / "di.toml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string plant = read_file(dir / "out" / "di" / "plant.hpp");
+  EXPECT_NE(plant.find("//   u in [-0.5, 2.0]"), std::string::npos) << plant;
+  EXPECT_NE(plant.find("kLimitedInputs[] = { 0 };"), std::string::npos) << plant;
+  EXPECT_NE(plant.find("kInputMin[] = { -0.5 };"), std::string::npos) << plant;
+  EXPECT_NE(plant.find("kInputMax[] = { 2.0 };"), std::string::npos) << plant;
+  const std::string registry = read_file(dir / "out" / "registry.hpp");
+  EXPECT_NE(registry.find("di::kNumLimitedInputs, di::kLimitedInputs, di::kInputMin, di::kInputMax"), std::string::npos)
+      << registry;
+  fs::remove_all(dir);
+}
+
+struct BadLimit {
+  std::string name, limits, message;
+};
+
+class BadLimits : public ::testing::TestWithParam<BadLimit> {};
+
+TEST_P(BadLimits, AreRefusedWithFileLineKeyAndProblemAndNothingWritten) {
+  const BadLimit& b = GetParam();
+  const fs::path dir = double_integrator("limits_" + b.name, "q = [1, 1]\nr = [1]\n", "\n[limits]\n" + b.limits + "\n");
+  const Result r = run_lawgen("generate " + (dir / "di.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("di.toml:28:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(b.message), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out")) << r.output;
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Spec, BadLimits,
+    ::testing::Values(BadLimit{"unknown_input", "w = [-1, 1]", "key 'limits.w': 'w' is not an input of the plant"},
+                      BadLimit{"empty_range", "u = [1, 1]", "key 'limits.u': the lower limit must be below the upper one"},
+                      BadLimit{"reversed", "u = [2, -2]", "key 'limits.u': the lower limit must be below the upper one"},
+                      BadLimit{"one_number", "u = [1]", "key 'limits.u': expected [lo, hi], two numbers, found 1"},
+                      BadLimit{"nan", "u = [nan, 1]", "key 'limits.u': must hold finite numbers"},
+                      BadLimit{"infinite", "u = [-inf, 1]", "key 'limits.u': must hold finite numbers"},
+                      BadLimit{"string", "u = [\"-1\", 1]", "key 'limits.u': expected an array of numbers"}),
+    [](const auto& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace lawgen
