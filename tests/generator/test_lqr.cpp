@@ -126,8 +126,12 @@ TEST(LqrStep, DoubleIntegratorLawHasTheKnownGainsAsParametersAndIsHurwitz) {
   EXPECT_NE(law.find("k_u_p"), std::string::npos) << law;
   EXPECT_NE(law.find("1.7320508075688772"), std::string::npos) << law;
   const std::string report = read_file(dir / "out" / "report" / "derivation.md");
-  EXPECT_NE(report.find("closed-loop linearization at the equilibrium p = 1, v = 0"), std::string::npos) << report;
-  EXPECT_NE(report.find("Hurwitz"), std::string::npos) << report;
+  EXPECT_NE(report.find("Linearization at the equilibrium p = 1, v = 0, u = 0 (exact)"), std::string::npos) << report;
+  // The closed loop s^2 + sqrt(3) s + 1, decided exactly with K's decimal defaults.
+  EXPECT_NE(report.find("| as derived | di | defaults: m = 1 | Hurwitz | characteristic polynomial s^2 + "
+                        "4330127018922193/2500000000000000\\*s + "),
+            std::string::npos)
+      << report;
   fs::remove_all(dir);
 }
 
@@ -176,7 +180,7 @@ TEST_P(BadLimits, AreRefusedWithFileLineKeyAndProblemAndNothingWritten) {
   const fs::path dir = double_integrator("limits_" + b.name, "q = [1, 1]\nr = [1]\n", "\n[limits]\n" + b.limits + "\n");
   const Result r = run_lawgen("generate " + (dir / "di.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("di.toml:28:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("di.toml:23:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(b.message), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out")) << r.output;
   fs::remove_all(dir);
