@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "check/structure.hpp"  // printable
 #include "emit/math_printer.hpp"
 #include "symbolic/traverse.hpp"
 
@@ -13,6 +14,9 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
+
+// Plain text of an expression that may hold constants (pi, from an equilibrium at pi/2).
+std::string text_of(const ex& e) { return emit::to_text(printable(e)); }
 
 // +1 when `e` (a polynomial) is > 0 at every point where the `positive` symbols are > 0 and the
 // others are anything, -1 when < 0 there, 0 when its sign is not evident term by term. A term
@@ -36,6 +40,7 @@ int evident_sign(const ex& e, const std::set<ex, GiNaC::ex_is_less>& positive) {
       const bool is_power = GiNaC::is_a<GiNaC::power>(f);
       const ex base = is_power ? f.op(0) : f;
       const ex exponent = is_power ? f.op(1) : ex(1);
+      if (base.is_equal(GiNaC::Pi) && exponent.info(GiNaC::info_flags::integer)) continue;
       if (!GiNaC::is_a<GiNaC::symbol>(base) || !exponent.info(GiNaC::info_flags::integer)) return 0;
       if (positive.count(base)) continue;
       if (!exponent.info(GiNaC::info_flags::even)) return 0;
@@ -53,7 +58,7 @@ int evident_sign(const ex& e, const std::set<ex, GiNaC::ex_is_less>& positive) {
 // depending on its term order, which changes from run to run).
 std::pair<ex, int> oriented(const ex& p) {
   const ex minus = (-p).expand();
-  return emit::to_text(minus) < emit::to_text(p) ? std::pair<ex, int>{minus, -1} : std::pair<ex, int>{p, 1};
+  return text_of(minus) < text_of(p) ? std::pair<ex, int>{minus, -1} : std::pair<ex, int>{p, 1};
 }
 
 // The factors of the polynomial `e` with their multiplicities, each oriented, and the sign the
@@ -135,9 +140,9 @@ struct Builder {
 
   void add(HurwitzRegion::Condition c) {
     c.expr = c.expr.expand();
-    const std::string text = emit::to_text(c.expr);
+    const std::string text = text_of(c.expr);
     for (const auto& other : conditions)
-      if (other.nonzero_only == c.nonzero_only && emit::to_text(other.expr) == text) return;
+      if (other.nonzero_only == c.nonzero_only && text_of(other.expr) == text) return;
     conditions.push_back(c);
   }
 };
@@ -156,7 +161,7 @@ void lienard_chipart(const ex& b, const GiNaC::symbol& s, Builder& out) {
   // Printed with its leading coefficient positive when that sign is evident (s, not -s).
   ex shown = 0;
   for (int k = 0; k <= d; ++k) shown += a[static_cast<size_t>(k)] * GiNaC::pow(s, d - k);
-  const std::string text = emit::to_text(lead_sign != 0 ? shown : b);
+  const std::string text = text_of(lead_sign != 0 ? shown : b);
   const std::string factor_text = text.size() <= 80 ? "the factor " + text : "a factor of degree " + std::to_string(d);
   if (a[static_cast<size_t>(d)].is_zero()) {
     out.never = "s = 0 is a root for every value of the parameters";
@@ -235,7 +240,7 @@ HurwitzRegion hurwitz_region(const GiNaC::matrix& matrix, const std::vector<ex>&
         break;
       }
   std::sort(b.conditions.begin(), b.conditions.end(), [](const auto& x, const auto& y) {
-    const std::string tx = emit::to_text(x.expr), ty = emit::to_text(y.expr);
+    const std::string tx = text_of(x.expr), ty = text_of(y.expr);
     return tx.size() != ty.size() ? tx.size() < ty.size() : tx < ty;
   });
   if (!b.never.empty()) {
@@ -259,7 +264,7 @@ bool HurwitzRegion::contains(const GiNaC::exmap& values) const {
   }
   for (const auto& c : conditions) {
     const ex v = c.expr.subs(values).normal();
-    if (!GiNaC::is_a<numeric>(v)) throw std::invalid_argument("the point leaves a parameter of " + emit::to_text(c.expr) + " free");
+    if (!GiNaC::is_a<numeric>(v)) throw std::invalid_argument("the point leaves a parameter of " + text_of(c.expr) + " free");
     const numeric x = GiNaC::ex_to<numeric>(v);
     if (c.nonzero_only ? x.is_zero() : !x.is_positive()) return false;
   }
@@ -268,7 +273,7 @@ bool HurwitzRegion::contains(const GiNaC::exmap& values) const {
 
 std::string HurwitzRegion::text() const {
   std::string domain;
-  for (const auto& p : positive) domain += (domain.empty() ? "" : ", ") + emit::to_text(p);
+  for (const auto& p : positive) domain += (domain.empty() ? "" : ", ") + text_of(p);
   switch (kind) {
     case Kind::kAlways: return "Hurwitz for every value of the parameters in their declared domain";
     case Kind::kNever: return "Hurwitz for no value of the parameters: " + reason;
@@ -277,7 +282,7 @@ std::string HurwitzRegion::text() const {
   }
   std::string out = "Hurwitz iff ";
   for (size_t i = 0; i < conditions.size(); ++i)
-    out += (i ? " ∧ " : "") + emit::to_text(conditions[i].expr) + (conditions[i].nonzero_only ? " ≠ 0" : " > 0");
+    out += (i ? " ∧ " : "") + text_of(conditions[i].expr) + (conditions[i].nonzero_only ? " ≠ 0" : " > 0");
   if (!domain.empty()) out += " (with " + domain + " > 0 as declared)";
   return out;
 }

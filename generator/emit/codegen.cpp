@@ -324,11 +324,26 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
   const auto angles = p.angle_states();
   std::string angle_list;
   for (size_t i = 0; i < angles.size(); ++i) angle_list += (i ? ", " : "") + std::to_string(angles[i]);
+  std::string limited, lows, highs;
+  mstch::array limit_doc;
+  for (const auto& lim : p.limits) {
+    const std::string sep = limited.empty() ? "" : ", ";
+    limited += sep + std::to_string(lim.input);
+    lows += sep + double_literal(lim.lo);
+    highs += sep + double_literal(lim.hi);
+    limit_doc.push_back(text_node(p.input[lim.input].get_name() + " in [" + double_literal(lim.lo) + ", " + double_literal(lim.hi) + "]"));
+  }
   merge(ctx, mstch::map{{"namespace", p.name},
                         {"title", text_node(p.title)},
                         {"num_angle_states", std::to_string(angles.size())},
                         {"has_angle_states", !angles.empty()},
                         {"angle_states", angle_list},
+                        {"num_limits", std::to_string(p.limits.size())},
+                        {"has_limits", !p.limits.empty()},
+                        {"limited_inputs", limited},
+                        {"limit_lows", lows},
+                        {"limit_highs", highs},
+                        {"limit_doc", limit_doc},
                         {"function", function_context(def, doc, target)}});
   merge(ctx, banner(o, project, src ? src->label : p.source, src ? src->fingerprint : project.fingerprint));
   return t.render(o.language == Language::kCxx ? "plant.hpp.mustache" : "c99/plant.h.mustache", ctx);
@@ -426,7 +441,8 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
                                 {"name", text_node(p.name)},
                                 {"title", text_node(p.title)},
                                 {"has_params", !p.params.empty()},
-                                {"has_angle_states", !p.angle_states().empty()}});
+                                {"has_angle_states", !p.angle_states().empty()},
+                                {"has_limits", !p.limits.empty()}});
   }
   for (const auto& l : project.laws) {
     includes.push_back(law_header(l));

@@ -8,6 +8,7 @@
 #include "check/hurwitz.hpp"
 #include "check/hurwitz_region.hpp"
 #include "check/identity.hpp"
+#include "check/structure.hpp"
 #include "emit/math_printer.hpp"
 #include "laws/recipe_steps.hpp"
 #include "laws/thesis_comparison.hpp"
@@ -76,9 +77,9 @@ void closed_loop(const Law& law, std::vector<ex>& states, std::vector<ex>& field
   }
 }
 
-// The closed loop prepared for linearization at the origin, in the parameters at `values` (all of
-// them symbolic when `values` is empty): the plant at its origin, the controller at its initial
-// state (the hover thrust of a dynamic extension is g, not 0). The switching term of sign() has
+// The closed loop prepared for linearization at the origin or the law's operating point, in the
+// parameters at `values` (all of them symbolic when `values` is empty): the plant there, the
+// controller at its initial state (the hover thrust of a dynamic extension is g, not 0). The switching term of sign() has
 // derivative 0 and is left out (it is recorded); sat() is linear near 0; laws with |s|^(1/2) are
 // not differentiable there.
 struct AtOrigin {
@@ -87,12 +88,16 @@ struct AtOrigin {
   bool switching = false, smooth = true;
   // "x' = 1, ..." where the origin is not an equilibrium; empty where it is.
   std::string offset;
+  std::vector<std::string> moving;  // the states whose derivative does not vanish there
 };
 
 AtOrigin at_origin(const Law& law, const GiNaC::exmap& values) {
   AtOrigin a;
   closed_loop(law, a.states, a.field);
-  for (const auto& s : a.states) a.origin[s] = 0;
+  for (const auto& s : a.states) {
+    auto it = law.operating_point.find(s);
+    a.origin[s] = it == law.operating_point.end() ? ex(0) : substitute(it->second, values);
+  }
   for (size_t i = 0; i < law.ctrl_state.size(); ++i)
     a.origin[law.ctrl_state[i]] = i < law.ctrl_init_expr.size() ? substitute(law.ctrl_init_expr[i], values).normal()
                                                                 : ex(exact_value(law.ctrl_init[i]));
@@ -109,30 +114,39 @@ AtOrigin at_origin(const Law& law, const GiNaC::exmap& values) {
   if (!a.smooth) return a;
   for (size_t i = 0; i < a.states.size(); ++i) {
     const ex v = canonical_simplify(substitute(a.field[i], a.origin));
-    if (!v.is_zero()) a.offset += (a.offset.empty() ? "" : ", ") + symbol_name(a.states[i]) + "' = " + emit::to_text(v);
+    if (v.is_zero()) continue;
+    a.offset += (a.offset.empty() ? "" : ", ") + symbol_name(a.states[i]) + "' = " + emit::to_text(printable(v));
+    a.moving.push_back(symbol_name(a.states[i]) + "'");
   }
   return a;
 }
 
-// Linearization of the closed loop at the origin: is the origin an equilibrium, and is it
-// Hurwitz?
+// Linearization of the closed loop at the origin (or the law's operating point): is it an
+// equilibrium, and is it Hurwitz?
 LawCheck linear_check(const Law& law, const std::string& which, const GiNaC::exmap& values) {
   LawCheck c;
   c.law = which;
   c.model = law.plant->name;
-  c.what = "closed-loop linearization at the origin";
+  std::string target = "the origin";
+  if (!law.operating_point.empty()) {
+    target = "the equilibrium ";
+    for (const auto& x : law.plant->state)
+      target += (target.back() == ' ' ? "" : ", ") + x.get_name() + " = " + emit::to_text(printable(law.operating_point.at(x)));
+  }
+  c.what = "closed-loop linearization at " + target;
   const AtOrigin a = at_origin(law, values);
-  const auto& [states, field, origin, switching, smooth, offset] = a;
+  const auto& [states, field, origin, switching, smooth, offset, moving] = a;
+  (void)moving;
   if (!smooth) {
     c.holds = false;
     c.decided = false;
-    c.detail = "not differentiable at the origin (|s|^(1/2) terms); not linearized";
+    c.detail = "not differentiable at " + target + " (|s|^(1/2) terms); not linearized";
     c.verdict = "not linearizable";
     return c;
   }
   if (!offset.empty()) {
     c.holds = false;
-    c.detail = "the origin is not an equilibrium of the closed loop: " + offset + " there";
+    c.detail = target + " is not an equilibrium of the closed loop: " + offset + " there";
     c.verdict = "not an equilibrium";
     return c;
   }
@@ -178,7 +192,10 @@ std::optional<HurwitzRegion> symbolic_region(const Law& law) {
   if (!a.smooth) return std::nullopt;
   HurwitzRegion r;
   if (!a.offset.empty()) {
-    r.reason = "the origin is an equilibrium only at some values of the parameters (" + a.offset + " there)";
+    std::string moving;
+    for (const auto& m : a.moving) moving += (moving.empty() ? "" : ", ") + m;
+    r.reason = "the linearization point is an equilibrium only at some values of the parameters (" + moving +
+               " do not vanish identically there)";
     return r;
   }
   std::vector<ex> positive;
@@ -257,6 +274,7 @@ Law derived_on_start(const Derivation& d, const Law& base, const Plant& start) {
     law.ctrl_init.push_back(GiNaC::ex_to<GiNaC::numeric>(substitute(init, d.param_values).evalf()).to_double());
   }
   for (const auto& m : d.monitors) law.monitors.push_back({m.name, w.in_plant_terms(m.value)});
+  law.operating_point = d.operating_point;
   return law;
 }
 

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "check/structure.hpp"  // printable
 #include "emit/math_printer.hpp"
 #include "output/derivation_format.hpp"  // shared with lawrun, which reads it
 #include "output/json.hpp"               // the runtime's writer, shared with lawsim and lawrun
@@ -47,7 +48,7 @@ void check(lawsim::JsonWriter& j, const LawCheck& lc) {
     j.key("conditions").begin_array();
     for (const auto& c : lc.region->conditions) {
       j.begin_object();
-      j.key("expr").string(emit::to_text(c.expr));
+      j.key("expr").string(emit::to_text(printable(c.expr)));
       j.key("relation").string(c.nonzero_only ? "!=" : ">");
       j.end_object();
     }
