@@ -14,6 +14,10 @@ std::string verdict_name(Verdict v) {
     case Verdict::Differs: return "differs";
     case Verdict::NotRealizable: return "not realizable";
     case Verdict::DoesNotFollow: return "does not follow";
+    case Verdict::Mislabelled: return "mislabelled";
+    case Verdict::Misdefined: return "misdefined";
+    case Verdict::StructureSlip: return "structure slip";
+    case Verdict::InconsistentNotation: return "inconsistent notation";
   }
   return "";
 }

@@ -8,7 +8,11 @@
 //
 // Verdicts: agrees; differs (both forms and the simplest form of the difference, thesis minus
 // derived, in the thesis' coordinates); not realizable (decided by rank, laws/realize.hpp); does
-// not follow (a stability claim the derived V' or dynamics do not support).
+// not follow (a stability or text claim the derived V', dynamics or zero dynamics do not support);
+// mislabelled (a line equals a different derived quantity than the one its label names);
+// misdefined (a definition names a different variable of the recursion than the one it defines);
+// structure slip (two displayed equations are the same where the text says they differ, or differ
+// where it says they are the same); inconsistent notation (one quantity written two ways).
 #pragma once
 
 #include <ginac/ginac.h>
@@ -21,9 +25,9 @@
 
 namespace lawgen {
 
-enum class Verdict { Agrees, Differs, NotRealizable, DoesNotFollow };
+enum class Verdict { Agrees, Differs, NotRealizable, DoesNotFollow, Mislabelled, Misdefined, StructureSlip, InconsistentNotation };
 
-std::string verdict_name(Verdict v);  // "agrees", "differs", "not realizable", "does not follow"
+std::string verdict_name(Verdict v);  // "agrees", "differs", "not realizable", "does not follow", ...
 
 struct ThesisNotation {
   GiNaC::exmap meaning;  // thesis symbol -> expression (in thesis and derived symbols)
@@ -47,7 +51,8 @@ struct ClaimOutcome {
   std::string thesis_tex, derived_tex, difference_tex;
   std::string thesis_text, derived_text, difference_text;
   std::string note;  // why, in words (ranks, witnesses, origin of a slip)
-  std::string kind;  // expression, equation, realizable, negative, converges, stable
+  std::string kind;  // expression, equation, realizable, negative, converges, stable, label, definition,
+                    // structure, notation, text
   bool final_law = false;  // the claim is about the design's final control law
   std::string law, model;  // for stability claims: which law on which model
 };

@@ -30,7 +30,20 @@ Thesis read_thesis(Project& project, TomlTable& t, Scope& recipe_scope, const De
 // Printing order: the design model's states, then the thesis' symbols, with their LaTeX.
 void finish_order(Thesis& th, const Derivation& d);
 
-// One [[claim]]; stability claims take their verdict from `checks`.
+// One [[claim]]; stability claims take their verdict from `checks`. Keys by kind (eq, what, says
+// for all; verdict words in check/claims.hpp):
+//   expression  quantity, thesis, free, fixed; optional predecessor = { eq, choice, choice_eq,
+//               thesis }: the line also against the thesis' printed choice (new slip, inherited,
+//               or agreeing only with the corrected choice)
+//   equation    lhs_expr, thesis, free
+//   realizable, negative, converges, stable  step (or quantity), law, model
+//   label       label, candidates = { name = quantity }, thesis, free, by (symbols the line's
+//               step is recognized by when it equals no candidate exactly)
+//   definition  defines, thesis, free: the variable the right side is, among the design's states
+//   structure   first_eq, first, second_eq, second (lists of lines), relation = distinct | same, also
+//   notation    readings = { place = reading }
+//   text        check = unstable_everywhere (variable, acceleration, qualified, over = { param =
+//               [values] }) or constant (expression)
 ClaimOutcome check_claim(TomlTable& c, const Thesis& th, const Derivation& d, const std::vector<LawCheck>& checks);
 
 // [thesis_law.define]: the thesis' own choices (its alpha_k, say), into th.printed.

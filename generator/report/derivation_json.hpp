@@ -17,7 +17,14 @@
 //                                               "detail" } ] } ]
 //                  } ] }
 // Claim expressions are in lawgen's plain-text syntax (the one specs are written in); "verdict"
-// words are those of derivation.md. "roots" is { "left", "imaginary_axis", "right" }: the exact
+// words are those of derivation.md (check/claims.hpp defines them). Claim "kind"s and their
+// verdicts besides agrees: expression, equation (differs); realizable (not realizable); negative,
+// converges, stable (does not follow); label (mislabelled: the line is a different derived
+// quantity than its label names, "note" says which); definition (misdefined: the right side is a
+// different variable of the recursion); structure (structure slip: two displayed equations the
+// same where the text says they differ, or the reverse; "thesis" and "derived" hold the two);
+// notation (inconsistent notation: "thesis" lists each place's reading); text (does not follow: a
+// sentence the computation in "note" contradicts). "totals" counts the four verdicts it names. "roots" is { "left", "imaginary_axis", "right" }: the exact
 // root counts of the linearization at that point, with multiplicity (null where none was
 // computed: not linearizable, not an equilibrium).
 #pragma once

@@ -12,6 +12,7 @@ add_executable(generator_tests
   test_design_checks.cpp
   test_adaptive.cpp
   test_derivation_json.cpp
+  test_claim_kinds.cpp
   test_structure.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
