@@ -81,6 +81,17 @@ const LawCheck* find_check(const DesignRecord& d, const std::string& law, const 
   return nullptr;
 }
 
+// The slips of the document rather than of its algebra (labels, definitions, structure,
+// notation), one phrase per verdict: "mislabelled: (3.53), (3.60) and (3.70)".
+std::vector<std::string> document_slips(const DesignRecord& d) {
+  std::vector<std::string> out;
+  for (const Verdict v : {Verdict::Mislabelled, Verdict::Misdefined, Verdict::StructureSlip, Verdict::InconsistentNotation}) {
+    const auto eqs = unique_eqs(d, v);
+    if (!eqs.empty()) out.push_back(verdict_name(v) + ": " + join(eqs, ", ", " and "));
+  }
+  return out;
+}
+
 std::string verdict_sentence(const DesignRecord& d) {
   std::vector<std::string> parts;
   bool has_final = false;
@@ -99,7 +110,8 @@ std::string verdict_sentence(const DesignRecord& d) {
     parts.push_back("it rests on " + std::string(unreal.size() == 1 ? "a step" : "steps") + " that cannot be realized (" +
                     join(unreal, ", ", " and ") + ")");
   const auto dnf = unique_eqs(d, Verdict::DoesNotFollow);
-  if (!dnf.empty()) parts.push_back("stability claims that do not follow: " + join(dnf, ", ", " and "));
+  if (!dnf.empty()) parts.push_back("claims that do not follow: " + join(dnf, ", ", " and "));
+  for (const auto& slip : document_slips(d)) parts.push_back(slip);
   for (const auto& c : d.claims)
     if (c.kind == "stable")
       if (const LawCheck* lc = find_check(d, c.law, c.model))

@@ -62,7 +62,7 @@ TEST(ClaimKinds, StructureNotationAndText) {
             std::string::npos);
   EXPECT_EQ(claim("2.4.1", "2.1", "notation", "xi")["verdict"].string, "inconsistent notation");
   EXPECT_EQ(claim("2.4.1", "2.1", "notation", "roll")["verdict"].string, "inconsistent notation");
-  const Value& phase = claim("3.1", "3.1", "text");
+  const Value& phase = claim("3.1", "§3.1", "text");
   EXPECT_EQ(phase["verdict"].string, "does not follow");
   EXPECT_NE(phase["note"].string.find("at all 8 points"), std::string::npos) << phase["note"].string;
   EXPECT_EQ(claim("3.1", "Th. 1", "text")["verdict"].string, "does not follow");
@@ -122,7 +122,7 @@ TEST(ClaimKinds, CorrectedClaimsTurnTheirVerdicts) {
   EXPECT_EQ(verdict("3.3", "3.36", "definition", ""), "misdefined");
   EXPECT_EQ(verdict("3.1", "Th. 1", "structure", ""), "agrees");
   EXPECT_EQ(verdict("3.1", "3.8", "structure", ""), "agrees");
-  EXPECT_EQ(verdict("3.1", "3.1", "text", ""), "agrees");
+  EXPECT_EQ(verdict("3.1", "§3.1", "text", ""), "agrees");
   EXPECT_EQ(verdict("2.4.1", "2.1", "notation", "xi"), "agrees");
 }
 

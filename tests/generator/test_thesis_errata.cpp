@@ -33,7 +33,7 @@ const std::vector<Expected>& expected() {
       {"2.4.1", "2.1", "roll angle", Verdict::InconsistentNotation, ""},
       // §3.1
       {"3.1", "3.8", "two subsystems", Verdict::StructureSlip, ""},
-      {"3.1", "3.1", "non minimum phase", Verdict::DoesNotFollow, ""},
+      {"3.1", "§3.1", "non minimum phase", Verdict::DoesNotFollow, ""},
       {"3.1", "Th. 1", "statement and in the proof", Verdict::StructureSlip, ""},
       {"3.1", "Th. 1", "omega' = 0", Verdict::DoesNotFollow, ""},
       {"3.1", "Th. 1", "impose both reaching laws", Verdict::NotRealizable, ""},
