@@ -85,7 +85,7 @@ void check_label(TomlTable& c, const Thesis& th, const Derivation& d, ClaimOutco
       if (exact.empty()) exact = name;
       continue;
     }
-    bool independent = true;
+    bool independent = !by.empty();  // with nothing to recognize the step by, only an exact match counts
     for (const auto& b : by) independent = independent && !diff.has(b);
     if (independent && matching.empty()) {
       matching = name;

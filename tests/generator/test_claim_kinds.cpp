@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "json_parse.hpp"
+#include "subprocess.hpp"
 #include "spec/project.hpp"
 
 namespace {
@@ -145,6 +146,31 @@ TEST(ClaimKinds, RowsSayWhatTheyAreCheckedAgainst) {
   for (const auto& d : shipped()["designs"].items)
     for (const auto& c : d["claims"].items) rows_373 += c["eq"].string == "3.73";
   EXPECT_EQ(rows_373, 1);
+}
+
+}  // namespace
+
+namespace {
+
+// A label that names no candidate is bad input: the file, line and key, exit 2, nothing written.
+TEST(ClaimKinds, UnknownLabelIsAClearErrorOfTheShippedBinary) {
+  namespace fs = std::filesystem;
+  std::string dir = (fs::temp_directory_path() / "claimlabel-XXXXXX").string();
+  ASSERT_NE(::mkdtemp(dir.data()), nullptr);
+  fs::copy(LAWGEN_EXAMPLES_DIR "/pvtol", dir, fs::copy_options::recursive);
+  std::string spec = read(fs::path(dir) / "pvtol.toml");
+  const size_t begin = spec.find("recipes = ["), end = spec.find(']', begin);
+  spec.replace(begin, end - begin + 1, R"(recipes = ["recipes/thesis_backstepping.toml"])");
+  std::ofstream(fs::path(dir) / "pvtol.toml") << spec;
+  std::string recipe = read(fs::path(dir) / "recipes" / "thesis_backstepping.toml");
+  replace_once(recipe, "label = \"V2'\"", "label = \"V9'\"");
+  std::ofstream(fs::path(dir) / "recipes" / "thesis_backstepping.toml") << recipe;
+  const auto r = testproc::run({LAWGEN_BINARY, "generate", dir + "/pvtol.toml", "--out", dir + "/out"}, dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("thesis_backstepping.toml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("label 'V9'' is not one of the candidates"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
