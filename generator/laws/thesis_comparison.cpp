@@ -242,25 +242,39 @@ void check_text(TomlTable& c, const Thesis& th, const Derivation& d, ClaimOutcom
                                     std::to_string(points.size()) + " points, consistent with '" + qualified + "'");
 }
 
-// The line against the thesis' own printed predecessor (`predecessor.thesis`, the step before
-// `choice` is made, eq. `predecessor.eq`) with the thesis' printed choices ([thesis_law.define],
-// `choice` printed in `choice_eq`): a line that differs from the derivation is a new slip or
-// inherited from the printed choice; a line that agrees only with the corrected choice shows that
-// the thesis computed with the corrected one, so the printed choice is a typo.
+// The line against the thesis' own printed predecessor (`predecessor.thesis`, eq.
+// `predecessor.eq`), with the thesis' printed choices ([thesis_law.define]; `choice`, printed in
+// `choice_eq`, names the one that matters, if any): a line that differs from the derivation is a
+// new slip or inherited; a line that agrees only with the corrected choice shows that the thesis
+// computed with the corrected one, so the printed choice is a typo.
 std::string against_printed(TomlTable& p, const Thesis& th, const ex& line, bool agrees_corrected) {
-  const std::string from = p.string("eq"), choice = p.string("choice"), choice_eq = p.string("choice_eq");
+  const std::string from = p.string("eq");
+  const std::string choice = p.optional_string("choice").value_or("");
+  const std::string choice_eq = choice.empty() ? from : p.string("choice_eq");
   const SourcedText t = p.text("thesis");
-  const ex with_printed = canonical_simplify(substitute(parse_expression(t.text, *th.scope, t.where), th.printed));
+  // Only the named choice takes its printed value: the others stay symbols, as in the printed line.
+  GiNaC::exmap printed_choice;
+  if (!choice.empty()) {
+    if (!th.scope->contains(choice) || !th.printed.count(th.scope->lookup(choice)))
+      throw SpecError(p.where("choice"), "'" + choice + "' has no printed value in [thesis_law.define]");
+    printed_choice[th.scope->lookup(choice)] = th.printed.at(th.scope->lookup(choice));
+  }
+  const ex with_printed = canonical_simplify(substitute(parse_expression(t.text, *th.scope, t.where), printed_choice));
   const bool agrees_printed =
       check_identity(th.notation.resolve_with(line, th.printed), th.notation.resolve_with(with_printed, th.printed)).holds;
-  const std::string would = "with the printed " + choice + " of (" + choice_eq + ") in (" + from + ") it would be " +
-                            emit::to_text(with_printed, th.notation.order);
+  const std::string printed = choice.empty() ? "the printed (" + from + ")" : "the printed " + choice + " of (" + choice_eq + ") in (" + from + ")";
+  const std::string would = "with " + printed + " it would be " + emit::to_text(with_printed, th.notation.order);
   if (agrees_corrected && agrees_printed) return "agrees with the printed predecessors too";
-  if (agrees_corrected)
+  if (agrees_corrected && !choice.empty())
     return "agrees only with the corrected " + choice + ": " + would + ", so the thesis computed with the corrected " +
            choice + " and (" + choice_eq + ")'s printed " + choice + " is a typo";
-  if (agrees_printed) return "inherited from (" + choice_eq + "): it agrees with the printed " + choice;
-  return "new slip: " + would;
+  if (agrees_corrected) return "agrees only with the corrected predecessors: " + would;
+  if (agrees_printed) return "inherited from (" + choice_eq + "): it agrees with " + printed;
+  return "new slip: " + would + " (thesis - that = " +
+         emit::to_text(canonical_simplify(th.notation.in_thesis_terms(
+                           th.notation.resolve_with(line, th.printed) - th.notation.resolve_with(with_printed, th.printed), {})),
+                       th.notation.order) +
+         ")";
 }
 
 ClaimOutcome evaluate_claim(TomlTable& c, const Thesis& th, const Derivation& d, const std::vector<LawCheck>& checks) {

@@ -142,6 +142,10 @@ TEST(ClaimKinds, RowsSayWhatTheyAreCheckedAgainst) {
       << z2;
   EXPECT_NE(z2.find("(3.54)'s printed alpha3 is a typo"), std::string::npos) << z2;
   EXPECT_NE(claim("3.3", "3.54", "expression", "V3'")["note"].string.find("new slip: "), std::string::npos);
+  // (3.58) flips the sign of (3.56)'s 3*x1: a slip of its own, beside the 2*z2 it inherits.
+  EXPECT_NE(claim("3.3", "3.58", "expression")["note"].string.find("new slip: with the printed (3.56) it would be "
+                                                                  "3*x1 - 4*z1 - 2*z2 + 3*z3 + z4 + alpha4 (thesis - that = -6*x1)"),
+            std::string::npos);
   int rows_373 = 0;
   for (const auto& d : shipped()["designs"].items)
     for (const auto& c : d["claims"].items) rows_373 += c["eq"].string == "3.73";
