@@ -12,6 +12,9 @@ endif()
 option(LAWGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LAWGEN_BUILD_TESTS "Build the test suite" ON)
 option(LAWGEN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+# The benchmarks of bench/ need Google Benchmark; without it they are left out.
+find_package(benchmark QUIET)
+option(LAWGEN_BUILD_BENCH "Build the benchmarks of bench/ (needs Google Benchmark)" ${benchmark_FOUND})
 
 # Project-wide warnings; generated code is compiled stricter still in tests/.
 add_library(lawgen_warnings INTERFACE)
@@ -64,9 +67,11 @@ add_subdirectory(generator)
 add_subdirectory(runtime)
 
 # `cmake --build build --target regenerate` rewrites generated/ from the specs in examples/: the
-# PVTOL project at the top of generated/, every other project in a folder of its own.
+# PVTOL project at the top of generated/, every other project in a folder of its own, and the
+# PVTOL project's C99 variant in generated/c99 (examples/embed_c uses it).
 add_custom_target(regenerate
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml --out ${LAWGEN_GENERATED_DIR}
+  COMMAND lawgen generate --lang c99 ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml --out ${LAWGEN_GENERATED_DIR}/c99
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/quadrotor/quadrotor.toml --out ${LAWGEN_GENERATED_DIR}/quadrotor
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/cartpole/cartpole.toml --out ${LAWGEN_GENERATED_DIR}/cartpole
   COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/acrobot/acrobot.toml --out ${LAWGEN_GENERATED_DIR}/acrobot
@@ -105,4 +110,12 @@ endif()
 if(LAWGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After tests/, so that its smoke tests join theirs; needs the generated registry, as lawsim does.
+if(LAWGEN_BUILD_BENCH AND EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
+  if(NOT benchmark_FOUND)
+    message(FATAL_ERROR "LAWGEN_BUILD_BENCH is ON but Google Benchmark (libbenchmark-dev) was not found")
+  endif()
+  add_subdirectory(bench)
 endif()

@@ -40,10 +40,13 @@ add_library(lawgen_core STATIC
   check/claims.cpp
   check/identity.cpp
   check/hurwitz.cpp
+  check/hurwitz_region.cpp
   check/structure.cpp
   emit/expr_graph.cpp
   emit/cse.cpp
+  emit/expr_printer.cpp
   emit/cxx_printer.cpp
+  emit/c_printer.cpp
   emit/math_printer.cpp
   emit/function_emitter.cpp
   emit/escape.cpp

@@ -14,6 +14,7 @@ add_executable(generator_tests
   test_derivation_json.cpp
   test_claim_kinds.cpp
   test_structure.cpp
+  test_hurwitz_region.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
 target_include_directories(generator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)  # json_parse.hpp
@@ -34,11 +35,16 @@ function(lawgen_generated_project_tests name folder spec)
   target_include_directories(generated_numeric_${name} PRIVATE ${folder})
   target_compile_definitions(generated_numeric_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
   lawgen_discover_tests(generated_numeric_${name} PREFIX "${name}." LABELS numeric)
+  # The double build also defines the extern "C" entry points (LAWGEN_GENERATED_EXTERN_C).
   foreach(scalar float double)
+    set(extern_c)
+    if(scalar STREQUAL "double")
+      set(extern_c -DLAWGEN_GENERATED_EXTERN_C)
+    endif()
     add_test(NAME generated_headers_compile_strict_${name}_${scalar}
       COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
               -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
-              -Wold-style-cast -Wuseless-cast -Wcast-qual -Wundef -Werror
+              -Wold-style-cast -Wuseless-cast -Wcast-qual -Wundef -Werror ${extern_c}
               -DLAWGEN_TEST_SCALAR=${scalar} -I${folder}
               ${CMAKE_CURRENT_SOURCE_DIR}/instantiate_generated.cpp)
     set_tests_properties(generated_headers_compile_strict_${name}_${scalar} PROPERTIES LABELS "codegen;quick")
@@ -171,3 +177,78 @@ target_compile_options(two_generations PRIVATE -O0)
 target_link_libraries(two_generations PRIVATE lawgen_warnings)
 add_test(NAME TwoGenerations.LinkIntoOneProgram COMMAND two_generations)
 set_tests_properties(TwoGenerations.LinkIntoOneProgram PROPERTIES LABELS "quick;numeric" PASS_REGULAR_EXPRESSION "two generations linked: eps 0.1 and 0.3")
+
+# The C99 generation (lawgen generate --lang c99). The PVTOL set is checked in (generated/c99):
+# bit for bit what the C++ templates compute, in double and float (test_c99_matches_cxx.cpp); its
+# headers, and those of every other example generated afresh, compiled as C99 by GCC and clang
+# under the strictest warnings (c99/check_c99_headers.sh).
+set(LAWGEN_C99_DIR ${LAWGEN_GENERATED_DIR}/c99)
+file(GLOB_RECURSE c99_headers CONFIGURE_DEPENDS RELATIVE ${LAWGEN_C99_DIR} ${LAWGEN_C99_DIR}/*.h)
+list(SORT c99_headers)
+set(c99_all "// Every header of ${LAWGEN_C99_DIR}, written by CMake.\n")
+foreach(h IN LISTS c99_headers)
+  string(APPEND c99_all "#include \"${h}\"\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/c99_all/c99_all.h CONTENT "${c99_all}")
+enable_language(C)
+add_library(c99_entry_points OBJECT c99_entry_points.c)
+set_target_properties(c99_entry_points PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_include_directories(c99_entry_points PRIVATE ${LAWGEN_C99_DIR} ${CMAKE_CURRENT_BINARY_DIR}/c99_all)
+target_link_libraries(c99_entry_points PRIVATE lawgen_warnings)
+add_executable(c99_matches_cxx test_c99_matches_cxx.cpp $<TARGET_OBJECTS:c99_entry_points>)
+target_link_libraries(c99_matches_cxx PRIVATE GTest::gtest_main lawgen_warnings m)
+target_include_directories(c99_matches_cxx PRIVATE ${LAWGEN_GENERATED_DIR})
+lawgen_discover_tests(c99_matches_cxx LABELS "numeric;quick")
+
+find_program(LAWGEN_GCC NAMES gcc)
+find_program(LAWGEN_CLANG NAMES clang clang-14)
+set(c99_projects pvtol quadrotor cartpole acrobot inertia_wheel tora pendubot ball_beam furuta)
+foreach(compiler gcc clang)
+  set(cc ${LAWGEN_GCC})
+  set(cxx ${LAWGEN_GXX})
+  if(compiler STREQUAL "clang")
+    set(cc ${LAWGEN_CLANG})
+    set(cxx ${LAWGEN_CLANGXX})
+  endif()
+  if(NOT cc OR NOT cxx)
+    message(STATUS "C99 header tests: no ${compiler}; not checked with ${compiler}")
+    continue()
+  endif()
+  foreach(project IN LISTS c99_projects)
+    set(test c99_headers_compile_strict_${project}_${compiler})
+    if(project STREQUAL "pvtol")
+      add_test(NAME ${test} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c99/check_c99_headers.sh ${cc} ${cxx} ${LAWGEN_C99_DIR})
+    else()
+      add_test(NAME ${test}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c99/check_c99_headers.sh ${cc} ${cxx}
+                ${CMAKE_CURRENT_BINARY_DIR}/c99_out/${project}_${compiler} $<TARGET_FILE:lawgen>
+                ${LAWGEN_EXAMPLES_DIR}/${project}/${project}.toml)
+    endif()
+    set_tests_properties(${test} PROPERTIES LABELS "codegen;quick" TIMEOUT 120)
+  endforeach()
+endforeach()
+
+# The C++ generation's extern "C" entry points, called from a C99 host (test_extern_c.cpp).
+add_library(extern_c_host OBJECT extern_c_host.c)
+set_target_properties(extern_c_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(extern_c_host PRIVATE lawgen_warnings)
+add_executable(extern_c_tests test_extern_c.cpp extern_c_entry_points.cpp $<TARGET_OBJECTS:extern_c_host>)
+target_include_directories(extern_c_tests PRIVATE ${LAWGEN_GENERATED_DIR})
+target_link_libraries(extern_c_tests PRIVATE GTest::gtest_main lawgen_warnings)
+lawgen_discover_tests(extern_c_tests LABELS "numeric;quick")
+
+# The C99 generation branch-free in machine code, as the C++ one (object_code/): GCC and clang at
+# -O0, -O2 and -O3 with -fno-math-errno.
+foreach(compiler gcc clang)
+  set(cc ${LAWGEN_GCC})
+  if(compiler STREQUAL "clang")
+    set(cc ${LAWGEN_CLANG})
+  endif()
+  if(NOT cc OR NOT LAWGEN_OBJDUMP)
+    continue()
+  endif()
+  add_test(NAME c99_object_code_branch_free_pvtol_${compiler}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/c99/check_c99_branch_free.sh ${cc} ${LAWGEN_C99_DIR})
+  set_tests_properties(c99_object_code_branch_free_pvtol_${compiler} PROPERTIES LABELS "symbolic;codegen"
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()

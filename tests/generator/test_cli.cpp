@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 
 namespace {
 
@@ -103,7 +104,10 @@ INSTANTIATE_TEST_SUITE_P(
                       GeneratedProject{"pendubot", LAWGEN_EXAMPLES_DIR "/pendubot/pendubot.toml", LAWGEN_GENERATED_DIR "/pendubot"},
                       GeneratedProject{"ball_beam", LAWGEN_EXAMPLES_DIR "/ball_beam/ball_beam.toml",
                                        LAWGEN_GENERATED_DIR "/ball_beam"},
-                      GeneratedProject{"furuta", LAWGEN_EXAMPLES_DIR "/furuta/furuta.toml", LAWGEN_GENERATED_DIR "/furuta"}),
+                      GeneratedProject{"furuta", LAWGEN_EXAMPLES_DIR "/furuta/furuta.toml", LAWGEN_GENERATED_DIR "/furuta"},
+                      // The C99 variant of the PVTOL set (examples/embed_c includes it).
+                      GeneratedProject{"pvtol_c99", "--lang c99 " LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml",
+                                       LAWGEN_GENERATED_DIR "/c99"}),
     [](const ::testing::TestParamInfo<GeneratedProject>& i) { return i.param.name; });
 
 TEST(Regeneration, RewritesOnlyChangedFiles) {
@@ -157,7 +161,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"set_zero_gain", kSpec + " --set c3=0", "--set", "c3", "must be positive"},
         BadInput{"set_unknown_parameter", kSpec + " --set epsilon=0.2", "--set", "epsilon", "no parameter of that name"},
         BadInput{"set_nan", kSpec + " --set eps=nan", "--set", "eps", "is not a number"},
-        BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"}),
+        BadInput{"set_not_a_number", kSpec + " --set eps=abc", "--set", "eps", "not a number"},
+        BadInput{"unknown_language", kSpec + " --lang fortran", "--lang", "fortran", "not in {cxx,c99}"},
+        // Two names, one index constant: refused before anything is written, in either language.
+        BadInput{"index_constant_collision", kSpecs + "/index_collision.toml", "index_collision.toml", "plant mass",
+                 "parameter 'K' and parameter 'k' both become the identifier 'kParamK'"},
+        BadInput{"unit_ending_a_comment", kSpecs + "/bad_unit.toml", "bad_unit.toml:", "units.v", "must not contain '*/'"},
+        BadInput{"unit_of_an_unknown_name", kSpecs + "/unit_of_unknown.toml", "unit_of_unknown.toml:", "units.w",
+                 "not a coordinate, velocity, state or input"},
+        BadInput{"index_constant_collision_c99", "--lang c99 " + kSpecs + "/index_collision.toml", "index_collision.toml",
+                 "plant mass", "both become the identifier"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 TEST(Cli, CheckOfTheShippedSpecExitsZeroWithItsFindings) {
@@ -349,6 +362,53 @@ TEST(Cli, TheGeneratedPlantsMarkTheirAngles) {
     ss << in.rdbuf();
     EXPECT_NE(ss.str().find(text), std::string::npos) << file << " lacks " << text;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The hash of a header's banner "(fnv1a64 H)" and its FINGERPRINT macro's value "0xHULL".
+std::pair<std::string, std::string> banner_and_macro(const std::string& text) {
+  const size_t b = text.find("(fnv1a64 ");
+  const size_t m = text.find("_FINGERPRINT 0x");
+  if (b == std::string::npos || m == std::string::npos) return {};
+  const std::string banner = text.substr(b + 9, 16), macro = text.substr(m + 15, 16);
+  return {banner, text.compare(m + 31, 3, "ULL") == 0 ? macro : ""};
+}
+
+TEST(Cli, TheFingerprintMacroIsTheBannersHashAndFollowsTheOverrides) {
+  for (const char* header : {"pvtol/laws/flat_bs.hpp", "c99/pvtol/laws/flat_bs.h", "pvtol/plant.hpp", "c99/pvtol/plant.h"}) {
+    const auto [banner, macro] = banner_and_macro(read_tree(LAWGEN_GENERATED_DIR).at(header));
+    EXPECT_FALSE(banner.empty()) << header;
+    EXPECT_EQ(macro, banner) << header;
+  }
+  const fs::path out = fresh_dir("fingerprint_set");
+  ASSERT_EQ(run("generate " + kSpec + " --set flat_bs.c1=0.8 --out " + out.string()).code, 0);
+  const auto changed = banner_and_macro(read_tree(out).at("pvtol/laws/flat_bs.hpp"));
+  const auto shipped = banner_and_macro(read_tree(LAWGEN_GENERATED_DIR).at("pvtol/laws/flat_bs.hpp"));
+  EXPECT_EQ(changed.second, changed.first);
+  EXPECT_NE(changed.second, shipped.second) << "--set flat_bs.c1=0.8 must change flat_bs's fingerprint";
+  fs::remove_all(out);
+}
+
+}  // namespace
+
+namespace {
+
+// Units are spec data: a parameter's `unit` and the [units] of coordinates, velocities and inputs
+// reach the doc blocks of both languages' headers.
+TEST(Cli, UnitsReachTheHeadersDocBlocks) {
+  const fs::path out = fresh_dir("units");
+  for (const char* lang : {"cxx", "c99"}) {
+    const fs::path folder = out / lang;
+    ASSERT_EQ(run(std::string("generate --lang ") + lang + " " + kSpecs + "/units.toml --out " + folder.string()).code, 0);
+    const std::string text = read_tree(folder).at(std::string("mass/plant.") + (lang == std::string("cxx") ? "hpp" : "h"));
+    EXPECT_NE(text.find("state[i], i = 0, 1, ...: q [m], v [m/s]; input[i]: u [N]."), std::string::npos) << lang << text;
+    EXPECT_NE(text.find("params[0] m = 2.0 kg: the mass"), std::string::npos) << lang;
+    EXPECT_NE(text.find("params[1] k = 0.5 N/m"), std::string::npos) << lang;
+  }
+  fs::remove_all(out);
 }
 
 }  // namespace

@@ -38,6 +38,25 @@ target_compile_definitions(lawsim_cli_tests PRIVATE LAWSIM_FIXTURE_EXE="$<TARGET
 add_dependencies(lawsim_cli_tests lawsim_fixture)
 lawgen_discover_tests(lawsim_cli_tests LABELS cli quick)
 
+# lawsim --spec (runtime/jit): the shipped lawsim, lawgen and C++ compiler on the shipped examples.
+# The hostile-path, bad-setup, untrusted-cache and concurrency cases are security tests too.
+if(TARGET lawsim)
+  add_executable(lawsim_spec_tests test_lawsim_spec.cpp)
+  target_include_directories(lawsim_spec_tests PRIVATE ${LAWGEN_GENERATED_DIR})  # lawsim's law_table.hpp
+  target_link_libraries(lawsim_spec_tests PRIVATE GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(lawsim_spec_tests PRIVATE
+    LAWSIM_EXE="$<TARGET_FILE:lawsim>"
+    LAWGEN_EXE="$<TARGET_FILE:lawgen>"
+    LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
+    LAWGEN_JIT_SOURCES="${PROJECT_SOURCE_DIR}/runtime/jit"
+    LAWGEN_BUILD_CXX="${CMAKE_CXX_COMPILER}"
+    LAWSIM_SPEC_CACHE="${CMAKE_CURRENT_BINARY_DIR}/lawsim-spec-cache")
+  add_dependencies(lawsim_spec_tests lawsim lawgen)
+  set(security_cases "LawsimSpec.TwoLawsims*:LawsimSpec.BadSetup*:LawsimSpec.HostilePaths*:LawsimSpec.AnUntrusted*:LawsimSpec.AnInstalled*")
+  lawgen_discover_tests(lawsim_spec_tests LABELS cli codegen FILTER "-${security_cases}")
+  lawgen_discover_tests(lawsim_spec_tests LABELS cli codegen security FILTER "${security_cases}")
+endif()
+
 # lawrun: its library against the generated registry (scenario files, perturbations, region
 # grids, metrics, the report's sections, and the real laws' behaviour), and its command line.
 if(TARGET lawrun)
@@ -52,6 +71,17 @@ if(TARGET lawrun)
   target_compile_definitions(lawrun_cli_tests PRIVATE LAWRUN_EXE="$<TARGET_FILE:lawrun>")
   add_dependencies(lawrun_cli_tests lawrun)
   lawgen_discover_tests(lawrun_cli_tests LABELS cli)
+
+  # Shards and merge, GNU parallel, progress and --version: the shipped lawrun on a 20-simulation
+  # file, each test a few seconds (the byte-for-byte one draws its figures: ~10 s).
+  add_executable(lawrun_shard_tests test_lawrun_shards.cpp test_lawrun_progress.cpp)
+  target_link_libraries(lawrun_shard_tests PRIVATE lawrun_lib GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(lawrun_shard_tests PRIVATE LAWRUN_EXE="$<TARGET_FILE:lawrun>"
+                                                        LAWGEN_VERSION="${PROJECT_VERSION}"
+                                                        LAWRUN_CLUSTER_SCRIPT="${LAWGEN_EXAMPLES_DIR}/cluster/lawrun-array.sbatch")
+  add_dependencies(lawrun_shard_tests lawrun)
+  lawgen_discover_tests(lawrun_shard_tests FILTER "LawrunShards.*" LABELS cli)
+  lawgen_discover_tests(lawrun_shard_tests FILTER "ProgressTest.*" LABELS cli quick)
 
   # The real lawrun on the bad-input corpus and on hostile strings: each case bounded in time and
   # memory, and checked to leave the output folder as it was.
