@@ -10,16 +10,12 @@ namespace lawgen::steps {
 
 using GiNaC::ex;
 
-namespace {
-
 bool same_symbols(const std::vector<ex>& a, const std::vector<ex>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
     if (!a[i].is_equal(b[i])) return false;
   return true;
 }
-
-}  // namespace
 
 emit::SymbolOrder order_of(const StepContext& c) {
   emit::SymbolOrder o;

@@ -60,4 +60,7 @@ void adaptive(StepContext& c, TomlTable& t, StepRecord& r);
 void structure(StepContext& c, TomlTable& t, StepRecord& r);
 void lqr(StepContext& c, TomlTable& t, StepRecord& r);
 
+// Whether `a` and `b` hold the same symbols in the same order.
+bool same_symbols(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b);
+
 }  // namespace lawgen::steps

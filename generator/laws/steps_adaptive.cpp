@@ -14,13 +14,6 @@ using GiNaC::ex;
 
 namespace {
 
-bool same_symbols(const std::vector<ex>& a, const std::vector<ex>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (!a[i].is_equal(b[i])) return false;
-  return true;
-}
-
 // The plant's inputs with `values` put in for the perturbed ones.
 std::vector<ex> perturbed_inputs(const Plant& p, const Uncertainty& u, const std::vector<ex>& values, const ex& theta) {
   GiNaC::exmap applied;

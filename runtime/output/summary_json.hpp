@@ -5,7 +5,7 @@
 // diverged) and non-finite numbers are null.
 #pragma once
 
-#include <cassert>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,7 +19,9 @@ namespace lawsim {
 
 // Writes {names[0]: values[0], ...} as the next value.
 inline void write_named_values(JsonWriter& json, const std::vector<std::string>& names, const Eigen::VectorXd& values) {
-  assert(static_cast<Eigen::Index>(names.size()) == values.size());
+  if (static_cast<Eigen::Index>(names.size()) != values.size())
+    throw std::logic_error("write_named_values: " + std::to_string(names.size()) + " names for " +
+                           std::to_string(values.size()) + " values");
   json.begin_object();
   for (std::size_t i = 0; i < names.size(); ++i) json.key(names[i]).number(values[static_cast<Eigen::Index>(i)]);
   json.end_object();

@@ -4,6 +4,8 @@
 // benign spec's, and whose report must keep its headings, table rows and balanced math.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <algorithm>
 #include <sstream>
 #include <vector>
@@ -172,6 +174,13 @@ std::vector<int> table_shape(const std::string& markdown_text) {
   return shape;
 }
 
+// The code with the fingerprint macro's value masked: it is a hash of the spec's bytes, so it
+// differs with any text, and is data (a number), not code the text could shape.
+std::string without_fingerprint(const std::string& code) {
+  static const std::regex value("(_FINGERPRINT) 0x[0-9a-f]{16}ULL");
+  return std::regex_replace(code, value, "$1 0x_ULL");
+}
+
 TEST(EscapeThroughLawgen, HostileSpecTextIsInertInHeadersAndReport) {
   const fs::path dir = fresh_dir("escape");
   write_spec(dir / "benign", "benign", "F_1");
@@ -185,7 +194,8 @@ TEST(EscapeThroughLawgen, HostileSpecTextIsInertInHeadersAndReport) {
   for (const auto& [path, text] : hostile) {
     SCOPED_TRACE(path);
     if (path.size() > 4 && path.compare(path.size() - 4, 4, ".hpp") == 0) {
-      EXPECT_EQ(code_part(text), code_part(benign.at(path))) << "spec text changed the code of " << path;
+      EXPECT_EQ(without_fingerprint(code_part(text)), without_fingerprint(code_part(benign.at(path))))
+          << "spec text changed the code of " << path;
       EXPECT_EQ(code_part(text).find("injected"), std::string::npos);
     }
   }

@@ -3,8 +3,11 @@
 //
 // Reference: the expressions lawgen derives from the same spec (the regeneration test makes sure
 // generated/ is what this spec gives), evaluated at 40 significant digits. Error measure per
-// output: |generated - reference| / max(|reference|, 1), i.e. relative where the value is at least
-// 1 and absolute below (values near 0 come from cancellation, where relative error is undefined).
+// output: |generated - reference| / max(scale, 1), where the scale is the magnitude of the sum the
+// value comes from (every sum evaluated as the sum of its terms' magnitudes, the terms of a
+// product multiplied, denominators and function values taken as they are): the textbook bound on
+// a floating-point sum's error is proportional to it, not to the (possibly cancelled) result. A
+// value that is 1e-3 after cancelling terms of size 100 is held to 1e-13 of 100.
 // Bounds: 1e-13 in double (about 450 ulps); 1e-4 in float (about 1700 ulps: float code rounds every
 // temporary to 24 bits, and the backstepping law sums ~20 terms of size ~10).
 #include <gtest/gtest.h>
@@ -49,16 +52,37 @@ GiNaC::numeric exact(double v) {
   return GiNaC::numeric(mantissa) * GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(2), e - 53));
 }
 
-double error_of(double value, const GiNaC::numeric& ref) {
-  const double r = ref.to_double();
-  return std::fabs(value - r) / std::max(std::fabs(r), 1.0);
+double error_of(double value, const GiNaC::numeric& ref, double scale) {
+  return std::fabs(value - ref.to_double()) / std::max({std::fabs(ref.to_double()), scale, 1.0});
+}
+
+// The magnitude of the sums `e` is made of at `at` (see the header comment).
+double magnitude(const GiNaC::ex& e, const GiNaC::exmap& at) {
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    double m = 0;
+    for (const auto& term : e) m += magnitude(term, at);
+    return m;
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    double m = 1;
+    for (const auto& factor : e) m *= magnitude(factor, at);
+    return m;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && e.op(1).info(GiNaC::info_flags::posint))
+    return std::pow(magnitude(e.op(0), at), GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double());
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return std::fabs(GiNaC::ex_to<GiNaC::numeric>(e).to_double());
+  if (auto it = at.find(e); it != at.end() && GiNaC::is_a<GiNaC::numeric>(it->second))
+    return std::fabs(GiNaC::ex_to<GiNaC::numeric>(it->second).to_double());
+  return std::fabs(evaluate_float(e, at).to_double());
 }
 
 struct Worst {
   double f64 = 0, f32 = 0;
-  void add(double v64, double v32, const GiNaC::numeric& ref) {
-    f64 = std::max(f64, error_of(v64, ref));
-    f32 = std::max(f32, error_of(v32, ref));
+  void add(double v64, double v32, const GiNaC::ex& e, const GiNaC::exmap& at) {
+    const GiNaC::numeric ref = evaluate_float(e, at);
+    const double scale = magnitude(e, at);
+    f64 = std::max(f64, error_of(v64, ref, scale));
+    f32 = std::max(f32, error_of(v32, ref, scale));
   }
 };
 
@@ -89,7 +113,7 @@ TEST(GeneratedNumeric, PlantsMatchGinac) {
       info.rhs(x.data(), u.data(), prm.data(), out.data());
       std::vector<float> xf(x.begin(), x.end()), uf(u.begin(), u.end()), pf(prm.begin(), prm.end()), of(x.size());
       kPlantsF32[k].rhs(xf.data(), uf.data(), pf.data(), of.data());
-      for (size_t i = 0; i < plant->rhs.size(); ++i) worst.add(out[i], of[i], evaluate_float(plant->rhs[i], at));
+      for (size_t i = 0; i < plant->rhs.size(); ++i) worst.add(out[i], of[i], plant->rhs[i], at);
     }
     EXPECT_LE(worst.f64, kDoubleBound) << info.name;
     EXPECT_LE(worst.f32, kFloatBound) << info.name;
@@ -123,16 +147,16 @@ TEST(GeneratedNumeric, LawsMatchGinac) {
       std::vector<float> uf(u.size()), xcdf(xcd.size()), monf(mon.size());
       kLawsF32[k].eval(xf.data(), xcf.data(), pf.data(), uf.data(), xcdf.data());
       kLawsF32[k].monitors(xf.data(), xcf.data(), pf.data(), monf.data());
-      for (size_t i = 0; i < law->output.size(); ++i) worst.add(u[i], uf[i], evaluate_float(law->output[i], at));
-      for (size_t i = 0; i < law->ctrl_rhs.size(); ++i) worst.add(xcd[i], xcdf[i], evaluate_float(law->ctrl_rhs[i], at));
+      for (size_t i = 0; i < law->output.size(); ++i) worst.add(u[i], uf[i], law->output[i], at);
+      for (size_t i = 0; i < law->ctrl_rhs.size(); ++i) worst.add(xcd[i], xcdf[i], law->ctrl_rhs[i], at);
       for (size_t i = 0; i < law->monitors.size(); ++i)
-        worst.add(mon[i], monf[i], evaluate_float(law->monitors[i].value, at));
+        worst.add(mon[i], monf[i], law->monitors[i].value, at);
       std::vector<double> c0(xc.size() + 1);
       std::vector<float> c0f(c0.size());
       info.ctrl_init(prm.data(), c0.data());
       kLawsF32[k].ctrl_init(pf.data(), c0f.data());
       for (size_t i = 0; i < law->ctrl_init_expr.size(); ++i)
-        worst.add(c0[i], c0f[i], evaluate_float(law->ctrl_init_expr[i], at));
+        worst.add(c0[i], c0f[i], law->ctrl_init_expr[i], at);
     }
     EXPECT_LE(worst.f64, kDoubleBound) << info.name;
     EXPECT_LE(worst.f32, kFloatBound) << info.name;
@@ -161,7 +185,7 @@ TEST(GeneratedNumeric, DesignMapsMatchGinacAndInvertEachOther) {
       std::vector<double> z(law->plant->state.size()), back(x.size());
       info.design_from_plant(x.data(), prm.data(), z.data());
       info.plant_from_design(z.data(), prm.data(), back.data());
-      for (size_t i = 0; i < z.size(); ++i) worst = std::max(worst, error_of(z[i], evaluate_float(law->design_from_plant[i], at)));
+      for (size_t i = 0; i < z.size(); ++i) worst = std::max(worst, error_of(z[i], evaluate_float(law->design_from_plant[i], at), magnitude(law->design_from_plant[i], at)));
       for (size_t i = 0; i < x.size(); ++i) roundtrip = std::max(roundtrip, std::fabs(back[i] - x[i]) / std::max(std::fabs(x[i]), 1.0));
     }
     EXPECT_LE(worst, kDoubleBound) << info.law->name;

@@ -21,8 +21,14 @@ int line_of(const std::string& text, size_t at) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
-std::string with_lines(std::string s, int edit, int end) {
-  for (const auto& [key, value] : {std::pair<std::string, int>{"{L}", edit}, {"{E}", end}})
+int column_of(const std::string& text, size_t at) {
+  const size_t newline = text.rfind('\n', at == 0 ? 0 : at - 1);
+  return static_cast<int>(newline == std::string::npos || at == 0 ? at + 1 : at - newline);
+}
+
+// {L}: the edited line, {E} and {C}: the line and column of the section's end.
+std::string with_lines(std::string s, int edit, int end, int end_column = 1) {
+  for (const auto& [key, value] : {std::pair<std::string, int>{"{L}", edit}, {"{E}", end}, {"{C}", end_column}})
     for (size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), std::to_string(value));
   return s;
 }
@@ -30,7 +36,7 @@ std::string with_lines(std::string s, int edit, int end) {
 TEST(Templates, MalformedTemplateIsRefusedWithFileAndLine) {
   const fs::path dir = fresh_dir("templates");
   const std::vector<Broken> cases = {
-      {"law.hpp.mustache", "{{#has_ctrl}}", "{{#has_ctrl}}{{#x}}", ":{E}:1:", "closes section 'x' opened at line {L}",
+      {"law.hpp.mustache", "{{#has_ctrl}}", "{{#has_ctrl}}{{#x}}", ":{E}:{C}:", "closes section 'x' opened at line {L}",
        "{{/has_ctrl}}"},
       {"law.hpp.mustache", "}  // namespace {{namespace}}", "{{#x}}}  // namespace {{namespace}}", ":",
        "section 'x' is never closed", ""},
@@ -49,7 +55,7 @@ TEST(Templates, MalformedTemplateIsRefusedWithFileAndLine) {
     ASSERT_NE(at, std::string::npos);
     const size_t end = c.end.empty() ? at : text.find(c.end, at + c.from.size());
     ASSERT_NE(end, std::string::npos);
-    const std::string line = with_lines(c.line, line_of(text, at), line_of(text, end));
+    const std::string line = with_lines(c.line, line_of(text, at), line_of(text, end), column_of(text, end));
     const std::string problem = with_lines(c.problem, line_of(text, at), line_of(text, end));
     text.replace(at, c.from.size(), c.to);
     std::ofstream(templates / c.file, std::ios::binary) << text;

@@ -2,6 +2,8 @@
 // structure step finds balances it, continuous and sampled at 1 kHz.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "closed_loop_run.hpp"
 #include "registry.hpp"
 
@@ -10,9 +12,11 @@ namespace {
 using lawgen_generated::LawInfo;
 
 TEST(InertiaWheelFlat, BalancesFromTiltedStartsContinuousAndSampled) {
-  ASSERT_EQ(lawgen_generated::kLaws.size(), 1u);
-  const LawInfo& law = *lawgen_generated::kLaws[0];
-  ASSERT_STREQ(law.name, "inertia_wheel.flat_bs");
+  const LawInfo* found = nullptr;
+  for (const LawInfo* l : lawgen_generated::kLaws)
+    if (std::string(l->name) == "inertia_wheel.flat_bs") found = l;
+  ASSERT_NE(found, nullptr) << "inertia_wheel.flat_bs is not in the generated registry";
+  const LawInfo& law = *found;
   // State (q1, w1, q2, w2): the pendulum tilted by up to 0.4 rad, moving, the wheel turning.
   const std::vector<std::vector<double>> ics{{0.2, 0, 0, 0}, {-0.4, 0.5, 1, -2}, {0.3, -1, -2, 5}};
   for (const bool sampled : {false, true}) {

@@ -402,13 +402,14 @@ TEST_F(LawsimSpec, AnUntrustedCacheOrAForeignPluginIsRefused) {
   fs::rename(entry / "real.so", plugin);
   EXPECT_EQ(lawsim(args).exit_code, 0);
 
-  // A lawgen whose law_table.hpp has one more PlantInfo field than lawsim's (another build's).
+  // A lawgen whose law_table.hpp has one more PlantInfo field than lawsim's (another build's),
+  // appended after the last one so that the registry still compiles against it.
   const fs::path other_lawgen = dir_ / "other-lawgen";
   write_file(other_lawgen,
              "#!/bin/sh\nout=; prev=\nfor a in \"$@\"; do [ \"$prev\" = --out ] && out=$a; prev=$a; done\n\"" +
                  kLawgen.string() +
                  "\" \"$@\" || exit $?\n"
-                 "sed -i 's/^  const int\\* angle_states;$/&\\n  const double* input_limits;/' \"$out/law_table.hpp\"\n",
+                 "sed -i 's/^  const double\\* input_max;$/&\\n  const double* input_extra;/' \"$out/law_table.hpp\"\n",
              fs::perms::owner_all);
   const fs::path other_cache = dir_ / "other-cache";
   expect_refused(lawsim(with({"--spec", (kExamples / "quadrotor" / "quadrotor.toml").string(), "--cache-dir",

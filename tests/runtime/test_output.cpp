@@ -193,19 +193,28 @@ TEST(SummaryJson, HasEveryMemberWithNullsWhereUndefined) {
   s.settled = false;
   s.divergence_time = 13.9;
   s.peak_abs_input = VectorXd::Constant(1, 4.5);
+  s.saturated_fraction = VectorXd::Constant(1, 0.25);
   s.max_abs_state = (VectorXd(2) << 1.0, 2e6).finished();
   s.accepted_steps = 139;
   s.rejected_steps = 2;
   s.rhs_evals = 847;
   s.law_evals = 846;
+  {
+    // A summary whose vectors do not match the names is a programming error, refused, never read
+    // out of bounds.
+    lawsim::Summary short_one = s;
+    short_one.saturated_fraction.resize(0);
+    lawsim::JsonWriter w;
+    EXPECT_THROW(lawsim::write_summary(w, short_one, {"p", "v"}, {"u"}), std::logic_error);
+  }
   lawsim::JsonWriter j;
   lawsim::write_summary(j, s, {"p", "v"}, {"u"});
   const testjson::Value v = testjson::parse(j.str());
   EXPECT_EQ(v.keys, (std::vector<std::string>{"termination", "final_time", "final_state", "final_state_norm", "settled",
                                               "settling_time", "settled_modulo_turns", "settling_time_modulo_turns",
                                               "diverged", "divergence_time", "attitudes", "stall_mean_step",
-                                              "peak_abs_input", "max_abs_state", "accepted_steps", "rejected_steps",
-                                              "rhs_evals", "law_evals"}));
+                                              "peak_abs_input", "saturated_fraction", "max_abs_state", "accepted_steps",
+                                              "rejected_steps", "rhs_evals", "law_evals"}));
   EXPECT_TRUE(v["settling_time_modulo_turns"].is_null());
   EXPECT_TRUE(v["stall_mean_step"].is_null());
   EXPECT_TRUE(v["attitudes"].items.empty());
@@ -218,6 +227,7 @@ TEST(SummaryJson, HasEveryMemberWithNullsWhereUndefined) {
   EXPECT_TRUE(v["diverged"].boolean);
   EXPECT_EQ(v["divergence_time"].number, 13.9);
   EXPECT_EQ(v["peak_abs_input"]["u"].number, 4.5);
+  EXPECT_EQ(v["saturated_fraction"]["u"].number, 0.25);
   EXPECT_EQ(v["max_abs_state"]["v"].number, 2e6);
   EXPECT_EQ(v["accepted_steps"].number, 139);
   EXPECT_EQ(v["rejected_steps"].number, 2);

@@ -72,6 +72,7 @@ json summary_json(const lawsim::Summary& s) {
           {"settling_time", optional_number(s.settling_time)},
           {"divergence_time", optional_number(s.divergence_time)},
           {"peak_abs_input", vector(s.peak_abs_input)},
+          {"saturated_fraction", vector(s.saturated_fraction)},
           {"max_abs_state", vector(s.max_abs_state)},
           {"accepted_steps", s.accepted_steps},
           {"rejected_steps", s.rejected_steps},
@@ -103,6 +104,7 @@ lawsim::Summary summary_of(const json& j) {
   s.settling_time = optional_number_of(j.at("settling_time"));
   s.divergence_time = optional_number_of(j.at("divergence_time"));
   s.peak_abs_input = vector_of(j.at("peak_abs_input"));
+  s.saturated_fraction = vector_of(j.at("saturated_fraction"));
   s.max_abs_state = vector_of(j.at("max_abs_state"));
   s.accepted_steps = j.at("accepted_steps").get<long>();
   s.rejected_steps = j.at("rejected_steps").get<long>();
@@ -168,7 +170,9 @@ const char* misshapen(const RunOutcome& o, const gen::LawInfo& law) {
   const auto states = static_cast<Eigen::Index>(law.plant->num_states);
   const auto inputs = static_cast<Eigen::Index>(law.plant->num_inputs);
   if (o.summary.final_state.size() != states || o.summary.max_abs_state.size() != states) return "the states";
-  if (o.summary.peak_abs_input.size() != inputs || o.variation_rate.size() != inputs) return "the inputs";
+  if (o.summary.peak_abs_input.size() != inputs || o.summary.saturated_fraction.size() != inputs ||
+      o.variation_rate.size() != inputs)
+    return "the inputs";
   if (o.extents.size() != csv_columns(law).size()) return "the CSV columns";
   if (o.summary.attitudes.size() != static_cast<std::size_t>(law.plant->num_angle_states)) return "the angle states";
   for (std::size_t i = 0; i < o.summary.attitudes.size(); ++i) {
