@@ -32,6 +32,7 @@ add_library(lawgen_core STATIC
   laws/adaptive.cpp
   laws/recipe_steps.cpp
   laws/thesis_comparison.cpp
+  laws/document_claims.cpp
   laws/recipe.cpp
   transforms/working_system.cpp
   transforms/coordinate_change.cpp
