@@ -54,13 +54,6 @@ int evident_sign(const ex& e, const std::set<ex, GiNaC::ex_is_less>& positive) {
   return strict ? sign : 0;
 }
 
-// `p` or -p, whichever prints first in lawgen's canonical text (GiNaC's factor returns either,
-// depending on its term order, which changes from run to run).
-std::pair<ex, int> oriented(const ex& p) {
-  const ex minus = (-p).expand();
-  return text_of(minus) < text_of(p) ? std::pair<ex, int>{minus, -1} : std::pair<ex, int>{p, 1};
-}
-
 // The factors of the polynomial `e` with their multiplicities, each oriented, and the sign the
 // orientation and the numeric content contribute.
 std::vector<std::pair<ex, int>> factors_of(const ex& e, int& sign) {

@@ -24,13 +24,6 @@ GiNaC::matrix columns(const std::vector<ExVector>& cols) {
   return m;
 }
 
-// `p` or -p, whichever prints first in lawgen's canonical text, with the sign taken: GiNaC may
-// return either for the same factor, depending on its term order.
-std::pair<ex, int> oriented(const ex& p) {
-  const ex minus = (-p).expand();
-  return emit::to_text(minus) < emit::to_text(p) ? std::pair<ex, int>{minus, -1} : std::pair<ex, int>{p, 1};
-}
-
 // GiNaC::factor's result with every factor expanded and oriented. Its factors come back partly
 // collected and with either sign, depending on GiNaC's term order, which changes from run to run;
 // this form does not, so the report is byte-identical on regeneration.
@@ -204,6 +197,12 @@ std::optional<GiNaC::numeric> det_at(const std::vector<ExVector>& cols, const Te
 ex printable(const ex& e) {
   static const GiNaC::realsymbol pi("pi", "\\pi");
   return e.subs(GiNaC::Pi == pi);
+}
+
+std::pair<ex, int> oriented(const ex& p) {
+  const ex minus = (-p).expand();
+  return emit::to_text(printable(minus)) < emit::to_text(printable(p)) ? std::pair<ex, int>{minus, -1}
+                                                                       : std::pair<ex, int>{p, 1};
 }
 
 ExVector lie_bracket(const ExVector& f, const ExVector& g, const ExVector& x) {

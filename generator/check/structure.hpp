@@ -17,6 +17,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lawgen {
@@ -26,6 +27,11 @@ using ExVector = std::vector<GiNaC::ex>;
 // An expression that may contain the constant Pi (equilibrium angles) with Pi as the symbol pi,
 // for printing: the printers know symbols, not GiNaC's constants.
 GiNaC::ex printable(const GiNaC::ex& e);
+
+// `p` or -p, whichever prints first in lawgen's canonical text, with the sign taken (-1 for -p):
+// GiNaC's factor returns either for the same factor, depending on its term order, which changes
+// from run to run; this choice does not.
+std::pair<GiNaC::ex, int> oriented(const GiNaC::ex& p);
 
 // [f, g] = (dg/dx) f - (df/dx) g.
 ExVector lie_bracket(const ExVector& f, const ExVector& g, const ExVector& x);
