@@ -134,6 +134,17 @@ std::string make_word(const std::string& option, const fs::path& path) {
   return word;
 }
 
+// The temporary a depfile is written through; creating it is also how a depfile that cannot be
+// written is refused before the derivation (the probe's temporary is removed at once).
+void create_depfile(std::optional<lawsim::AtomicFile>& file, const std::string& path) {
+  try {
+    file.emplace(path);
+  } catch (const std::system_error& e) {
+    throw lawgen::SpecError(lawgen::Location{"--depfile", "", 0, 0}, "'" + path + "' cannot be written (" +
+                                                                         e.code().message() + ")");
+  }
+}
+
 // A depfile stating that `target` depends on the spec, every recipe and included file, and every
 // template: what a build system needs to regenerate when any of them changes. Written to a
 // temporary first and committed only after the generation, so a failed run leaves no depfile
@@ -144,13 +155,8 @@ void open_depfile(std::optional<lawsim::AtomicFile>& file, const std::string& pa
   for (const auto& source : project.sources) rule += " \\\n  " + make_word(source.path, source.path);
   for (const auto& file : templates.paths()) rule += " \\\n  " + make_word("--templates", file);
   rule += "\n";
-  try {
-    file.emplace(path);
-    std::fputs(rule.c_str(), file->stream());
-  } catch (const std::system_error& e) {
-    throw lawgen::SpecError(lawgen::Location{"--depfile", "", 0, 0}, "'" + path + "' cannot be written (" +
-                                                                         e.code().message() + ")");
-  }
+  create_depfile(file, path);
+  std::fputs(rule.c_str(), file->stream());
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -241,6 +247,10 @@ int run_generate(const Options& o, const Resources& found) {
   if (!o.cxx_namespace.empty())
     if (const std::string why = lawgen::namespace_problem(o.cxx_namespace); !why.empty())
       throw lawgen::SpecError(lawgen::Location{"--namespace", "", 0, 0}, "'" + o.cxx_namespace + "': " + why);
+  if (!o.depfile.empty() && !o.check_only) {
+    std::optional<lawsim::AtomicFile> probe;
+    create_depfile(probe, o.depfile);
+  }
   const auto language = o.lang == "c99" ? lawgen::emit::Language::kC99 : lawgen::emit::Language::kCxx;
   auto project = load(o);
   // The C99 templates are in a subfolder of the templates, beside the shared banner.

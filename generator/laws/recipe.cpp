@@ -310,6 +310,16 @@ std::vector<std::string> definition_lines(const Derivation& d, const std::string
 
 }  // namespace
 
+std::vector<Parameter> read_recipe_parameters(const std::string& path, Overrides& overrides) {
+  toml::table doc = TomlTable::parse_file(path);
+  TomlTable root(doc, path, "");
+  const std::string law = root.table("law").string("name");
+  auto params = root.optional_table("parameters");
+  if (!params) return {};
+  Scope scratch;
+  return read_parameters(*params, scratch, overrides, {}, law);
+}
+
 void load_recipe(Project& project, const std::string& path, const std::string& label, Overrides& overrides) {
   toml::table doc = TomlTable::parse_file(path);
   TomlTable root(doc, path, "");

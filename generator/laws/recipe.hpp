@@ -19,12 +19,18 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "spec/overrides.hpp"
+#include "spec/parameters.hpp"
 #include "spec/project.hpp"
 
 namespace lawgen {
 
 void load_recipe(Project& project, const std::string& path, const std::string& label, Overrides& overrides);
+
+// The parameters recipe `path` declares ([parameters], with the overrides applied and validated),
+// read without running its derivation; the symbols go into a scratch scope.
+std::vector<Parameter> read_recipe_parameters(const std::string& path, Overrides& overrides);
 
 }  // namespace lawgen

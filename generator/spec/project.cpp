@@ -129,11 +129,21 @@ std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides ov
   }
   root.finish();
 
-  for (const auto& r : recipes) {
-    const std::string path = project->reads.admit(spec_path, r, recipes_where, "recipe file");
-    const std::string label = source_label(spec_path, path);
+  std::vector<std::string> paths;
+  for (const auto& r : recipes) paths.push_back(project->reads.admit(spec_path, r, recipes_where, "recipe file"));
+  // The command line against every parameter the recipes declare, before any derivation runs: a
+  // misspelled or ambiguous --set fails at once, not after the whole derivation.
+  {
+    Overrides probe = overrides;
+    std::vector<std::string> known = project->parameter_names();
+    for (const auto& path : paths)
+      for (const auto& p : read_recipe_parameters(path, probe))
+        if (std::find(known.begin(), known.end(), p.name) == known.end()) known.push_back(p.name);
+    probe.finish(known);
+  }
+  for (const auto& path : paths) {
     register_source(*project, path);
-    load_recipe(*project, path, label, overrides);
+    load_recipe(*project, path, source_label(spec_path, path), overrides);
   }
   overrides.finish(project->parameter_names());
   project->overrides = overrides.canonical();

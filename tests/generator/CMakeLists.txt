@@ -140,6 +140,9 @@ lawgen_discover_tests(security_tests FILTER "OutputSetSlow.*" LABELS cli securit
 # The bad-input corpus (bad_inputs/cases.txt) on the real lawgen binary, each case under a timeout
 # and a memory cap.
 add_executable(bad_input_tests test_bad_inputs.cpp)
+# The cases are read at run time; rebuilding on an edit of the table is what refreshes the
+# discovered test list.
+set_property(SOURCE test_bad_inputs.cpp APPEND PROPERTY OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt)
 target_link_libraries(bad_input_tests PRIVATE GTest::gtest_main lawgen_warnings)
 target_compile_definitions(bad_input_tests PRIVATE
   LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
