@@ -29,13 +29,15 @@ add_dependencies(generator_tests lawgen)
 lawgen_discover_tests(generator_tests LABELS symbolic)
 
 # Per generated project (its folder and its spec): every generated function against GiNaC, and
-# the headers compiling stand-alone under the strictest warnings, for float and double.
+# the headers compiling stand-alone under the strictest warnings, for float and double. The
+# comparison is a numeric sweep over a whole derivation, release only (label slow); under the
+# sanitizers the generated code runs in the floating-point exception tests below.
 function(lawgen_generated_project_tests name folder spec)
   add_executable(generated_numeric_${name} test_generated_numeric.cpp test_generated_lqr.cpp)
   target_link_libraries(generated_numeric_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
   target_include_directories(generated_numeric_${name} PRIVATE ${folder} ${PROJECT_SOURCE_DIR}/runtime)
   target_compile_definitions(generated_numeric_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
-  lawgen_discover_tests(generated_numeric_${name} PREFIX "${name}." LABELS numeric)
+  lawgen_discover_tests(generated_numeric_${name} PREFIX "${name}." LABELS numeric slow)
   # The double build also defines the extern "C" entry points (LAWGEN_GENERATED_EXTERN_C).
   foreach(scalar float double)
     set(extern_c)

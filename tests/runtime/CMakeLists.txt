@@ -64,7 +64,9 @@ if(TARGET lawrun)
     test_lawrun_perturbations.cpp test_lawrun_region.cpp)
   target_link_libraries(lawrun_tests PRIVATE lawrun_lib GTest::gtest_main lawgen_warnings)
   target_compile_definitions(lawrun_tests PRIVATE LAWRUN_SCENARIOS="${LAWGEN_EXAMPLES_DIR}/pvtol/scenarios.toml")
-  lawgen_discover_tests(lawrun_tests LABELS numeric)
+  # The real laws' closed loops (test_lawrun_laws.cpp) are long numeric sweeps: release only.
+  lawgen_discover_tests(lawrun_tests FILTER "-LawrunLaws.*" LABELS numeric)
+  lawgen_discover_tests(lawrun_tests FILTER "LawrunLaws.*" LABELS numeric slow)
 
   add_executable(lawrun_cli_tests test_lawrun_cli.cpp)
   target_link_libraries(lawrun_cli_tests PRIVATE lawsim_core GTest::gtest_main lawgen_warnings)
