@@ -20,23 +20,50 @@ const std::set<std::string>& greek_letters() {
   return names;
 }
 
+// A name becomes a C and C++ identifier in the generated code (a local, a namespace, part of a
+// function name), so every name the generated code could read differently is refused.
 const std::set<std::string>& reserved_names() {
   static const std::set<std::string> names{
-      // C and C++ keywords and names the emitted code uses.
-      "alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch", "char",
-      "class", "const", "constexpr", "continue", "decltype", "default", "delete", "do", "double",
-      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
-      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "nullptr",
-      "operator", "or", "private", "protected", "public", "register", "return", "short",
-      "signed", "sizeof", "static", "struct", "switch", "template", "this", "throw", "true", "try",
-      "typedef", "typename", "union", "unsigned", "using", "virtual", "void", "volatile", "while",
-      "xor", "Scalar", "std", "state", "input", "params", "ctrl", "ctrl_dot", "state_dot", "monitor",
-      "out",
+      // C++20 keywords and alternative tokens ([lex.key], [lex.digraph]).
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
+      "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const",
+      "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return",
+      "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast", "else", "enum",
+      "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if", "inline", "int",
+      "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
+      "or_eq", "private", "protected", "public", "register", "reinterpret_cast", "requires", "return",
+      "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct", "switch",
+      "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+      // C keywords that C++ lacks (C99 to C23; the others begin with '_', which no name may).
+      "restrict", "typeof", "typeof_unqual",
+      // Names the emitted code declares or calls besides the expression language's functions: the
+      // arguments, the scalar type, libm's functions and their float forms (C calls sinf, ...).
+      "Scalar", "std", "state", "input", "params", "ctrl", "ctrl_dot", "state_dot", "monitor", "out",
+      "copysign", "fmin", "fmax", "fabs", "sinf", "cosf", "tanf", "expf", "logf", "sqrtf", "atanf",
+      "atan2f", "tanhf", "sinhf", "coshf", "asinf", "acosf", "powf", "copysignf", "fminf", "fmaxf",
+      "fabsf",
+      // Macros that <cmath> (GCC's and clang's C++17) and <math.h> (C99 and GNU C11) define, or the
+      // compilers predefine, apart from the families refused by prefix (reserved_name_prefixes):
+      // a local of such a name would be rewritten by the preprocessor.
+      "BIG_ENDIAN", "BYTE_ORDER", "EXIT_FAILURE", "EXIT_SUCCESS", "FD_CLR", "FD_ISSET", "FD_SET",
+      "FD_SETSIZE", "FD_ZERO", "INFINITY", "LITTLE_ENDIAN", "MATH_ERREXCEPT", "MATH_ERRNO", "MAXFLOAT",
+      "MB_CUR_MAX", "NAN", "NFDBITS", "NULL", "PDP_ENDIAN", "RAND_MAX", "WCONTINUED", "WEXITED",
+      "WEXITSTATUS", "WIFCONTINUED", "WIFEXITED", "WIFSIGNALED", "WIFSTOPPED", "WNOHANG", "WNOWAIT",
+      "WSTOPPED", "WSTOPSIG", "WTERMSIG", "WUNTRACED", "alloca", "be16toh", "be32toh", "be64toh",
+      "fpclassify", "htobe16", "htobe32", "htobe64", "htole16", "htole32", "htole64", "isfinite",
+      "isgreater", "isgreaterequal", "isinf", "isless", "islessequal", "islessgreater", "isnan",
+      "isnormal", "issubnormal", "isunordered", "le16toh", "le32toh", "le64toh", "linux", "math_errhandling",
+      "signbit", "unix", "i386", "errno", "assert",
       // Functions and constants of the expression language.
       "sin", "cos", "tan", "exp", "log", "sqrt", "abs", "sign", "sat", "atan", "atan2", "tanh",
       "sinh", "cosh", "asin", "acos", "pow", "sign_nz", "Pi", "Euler", "Catalan", "I", "D"};
   return names;
 }
+
+// Macro families of <math.h> (M_PI, FP_NAN, HUGE_VALF, SNANF, ...) and lawgen's own macros
+// (LAWGEN_GENERATED_..._H guards, LAWGEN_GENERATED_C_API).
+constexpr const char* kReservedPrefixes[] = {"M_", "FP_", "HUGE_VAL", "SNAN", "LAWGEN_"};
 
 }  // namespace
 
@@ -124,7 +151,11 @@ bool is_valid_symbol_name(const std::string& name, std::string* why) {
   for (char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
       return fail("may contain only letters, digits and '_'");
-  if (reserved_names().count(name)) return fail("'" + name + "' is reserved (keyword or function name)");
+  if (reserved_names().count(name))
+    return fail("'" + name + "' is reserved (a keyword, a function or a macro of the generated code's C/C++)");
+  for (const char* prefix : kReservedPrefixes)
+    if (name.rfind(prefix, 0) == 0)
+      return fail("names beginning with '" + std::string(prefix) + "' are reserved (macros of <math.h> or lawgen)");
   return true;
 }
 

@@ -1,6 +1,12 @@
 // Expression strings from specs: exact decimals, declared names only, clear errors.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "symbolic/functions.hpp"
 #include "symbolic/parse.hpp"
 
@@ -148,6 +154,50 @@ TEST(SymbolNames, ReservedAndMalformedNamesAreRejected) {
   EXPECT_FALSE(is_valid_symbol_name("double", &why));
   EXPECT_FALSE(is_valid_symbol_name("_x", &why));
   EXPECT_FALSE(is_valid_symbol_name("x-y", &why));
+}
+
+TEST(SymbolNames, KeywordsOfCAndCxxAndLibmNamesAreRejected) {
+  std::string why;
+  for (const char* name : {"restrict", "char16_t", "co_await", "requires", "copysign", "sinf", "fmaxf", "M_PI",
+                           "FP_NAN", "HUGE_VALF", "NAN", "INFINITY", "unix", "LAWGEN_GENERATED_C_API"})
+    EXPECT_FALSE(is_valid_symbol_name(name, &why)) << name;
+  EXPECT_TRUE(is_valid_symbol_name("M", &why));
+  EXPECT_TRUE(is_valid_symbol_name("gamma", &why));
+}
+
+// Every macro the generated code's headers bring in, asked of the installed compilers (C++17
+// <cmath> with g++ and clang++, <math.h> as C99 and GNU C11 with gcc and clang): a local of that
+// name would be rewritten by the preprocessor, so each must be refused as a symbol name.
+TEST(SymbolNames, EveryMacroOfTheGeneratedCodesHeadersIsRefused) {
+  const std::string cxx = "printf '#include <cmath>\\n' | ";
+  const std::string c = "printf '#include <math.h>\\n' | ";
+  const std::vector<std::string> commands{
+      cxx + "g++ -std=c++17 -dM -E -x c++ -", cxx + "clang++ -std=c++17 -dM -E -x c++ -",
+      c + "gcc -std=c99 -dM -E -x c -", c + "gcc -std=gnu11 -dM -E -x c -",
+      c + "clang -std=c99 -dM -E -x c -", c + "clang -std=gnu11 -dM -E -x c -"};
+  int asked = 0;
+  for (const auto& command : commands) {
+    FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string text;
+    std::array<char, 4096> buf{};
+    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) text.append(buf.data(), n);
+    if (pclose(pipe) != 0) continue;  // that compiler is not installed
+    ++asked;
+    std::istringstream lines(text);
+    int macros = 0;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("#define ", 0) != 0) continue;
+      std::string name = line.substr(8);
+      name = name.substr(0, name.find_first_of(" ("));
+      if (name.empty() || name[0] == '_') continue;  // no symbol name may begin with '_'
+      ++macros;
+      std::string why;
+      EXPECT_FALSE(is_valid_symbol_name(name, &why)) << "a macro of `" << command << "`: " << name;
+    }
+    EXPECT_GT(macros, 20) << command;  // <math.h> alone defines dozens
+  }
+  if (asked == 0) GTEST_SKIP() << "no C or C++ compiler to ask";
 }
 
 TEST(DefaultLatex, GreekAndSubscripts) {
