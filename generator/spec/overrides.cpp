@@ -59,19 +59,19 @@ Overrides Overrides::parse(const std::vector<std::string>& items) {
   return o;
 }
 
-std::optional<double> Overrides::take(const std::string& name) {
+std::optional<Overrides::Taken> Overrides::take(const std::string& name) {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   used_.insert(name);
-  return it->second;
+  return Taken{it->second, name};
 }
 
-std::optional<double> Overrides::take(const std::string& law, const std::string& name) {
+std::optional<Overrides::Taken> Overrides::take(const std::string& law, const std::string& name) {
   if (auto scoped = take(law + "." + name)) return scoped;
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   law_takers_[name].insert(law);
-  return it->second;
+  return Taken{it->second, name};
 }
 
 std::vector<std::string> Overrides::canonical() const {

@@ -18,10 +18,15 @@ class Overrides {
   // Parses "name=value" items; throws SpecError (file "--set") on malformed or non-finite values.
   static Overrides parse(const std::vector<std::string>& items);
 
+  // An override's value and the key it was given under ("c1" or "flat_bs.c1"), for messages.
+  struct Taken {
+    double value;
+    std::string key;
+  };
   // The override for plant parameter `name`, if any; marks it used.
-  std::optional<double> take(const std::string& name);
+  std::optional<Taken> take(const std::string& name);
   // The override for parameter `name` of law `law`: "law.name", else the plain "name".
-  std::optional<double> take(const std::string& law, const std::string& name);
+  std::optional<Taken> take(const std::string& law, const std::string& name);
 
   // Throws SpecError for the first override no parameter took, or a plain name more than one law
   // took; `known` lists the parameters.

@@ -49,8 +49,8 @@ Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope
   if (latex.empty())
     if (auto it = fallback_latex.find(name); it != fallback_latex.end()) latex = it->second;
   if (auto v = law.empty() ? overrides.take(name) : overrides.take(law, name)) {
-    p.value = *v;
-    p.where = Location{"--set", name, 0, 0};
+    p.value = v->value;
+    p.where = Location{"--set", v->key, 0, 0};
   }
   validate_parameter(p);
   p.symbol = declare_symbol(scope, name, table.where(name), latex);

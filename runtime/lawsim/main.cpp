@@ -27,8 +27,6 @@
 #include "lawsim/request.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv.hpp"
-#include "lawsim/report.hpp"
-#include "lawsim/request.hpp"
 #include "registry.hpp"
 #include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
