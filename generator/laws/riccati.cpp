@@ -4,7 +4,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 
 #include <cmath>
 #include <complex>
@@ -28,18 +27,29 @@ std::string complex_text(std::complex<double> z) {
   return s;
 }
 
-// Hautus: every mode with Re lambda >= 0 must be reachable from the inputs.
+// Hautus: every mode with Re lambda >= 0 must be reachable from the inputs, i.e. the smallest
+// singular value of M = [A - lambda I, B] must not vanish. It is read off a real symmetric
+// eigenproblem of the same accuracy as an SVD (and no further Eigen decomposition to compile):
+// the real form [Re M, -Im M; Im M, Re M] has M's singular values twice each, and the symmetric
+// [0, W; W^T, 0] of a 2n x 2(n+m) matrix W has eigenvalues +-sigma_i(W) and 2m zeros.
 void require_stabilizable(const MatrixXd& A, const MatrixXd& B) {
-  const Eigen::Index n = A.rows();
+  const Eigen::Index n = A.rows(), m = B.cols();
   const double scale = std::max(1.0, A.norm());
-  const Eigen::ComplexEigenSolver<MatrixXd> eig(A);
+  const Eigen::EigenSolver<MatrixXd> eig(A, false);
   for (Eigen::Index k = 0; k < n; ++k) {
     const std::complex<double> lambda = eig.eigenvalues()[k];
     if (lambda.real() < -kAxisTolerance * scale) continue;
-    Eigen::MatrixXcd pbh(n, n + B.cols());
-    pbh << A.cast<std::complex<double>>() - lambda * Eigen::MatrixXcd::Identity(n, n), B.cast<std::complex<double>>();
-    Eigen::JacobiSVD<Eigen::MatrixXcd> svd(pbh);
-    const double smallest = svd.singularValues()[n - 1];
+    MatrixXd re(n, n + m), im = MatrixXd::Zero(n, n + m);
+    re << A - lambda.real() * MatrixXd::Identity(n, n), B;
+    im.leftCols(n).diagonal().setConstant(-lambda.imag());
+    MatrixXd W(2 * n, 2 * (n + m));
+    W << re, -im, im, re;
+    const Eigen::Index N = W.rows() + W.cols();
+    MatrixXd J = MatrixXd::Zero(N, N);
+    J.topRightCorner(W.rows(), W.cols()) = W;
+    J.bottomLeftCorner(W.cols(), W.rows()) = W.transpose();
+    // Ascending: the 2n largest are W's singular values, the last of them M's smallest.
+    const double smallest = Eigen::SelfAdjointEigenSolver<MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues()[N - 2 * n];
     if (smallest <= 1e-10 * std::max(scale, B.norm()))
       throw std::invalid_argument("(A, B) is not stabilizable: the mode at eigenvalue " + complex_text(lambda) +
                                   " (real part >= 0) cannot be reached by the inputs (rank [A - lambda I, B] < " +

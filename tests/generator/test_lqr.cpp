@@ -69,6 +69,22 @@ TEST(Riccati, UnreachableUnstableModeIsRefusedWithTheReason) {
   }
 }
 
+TEST(Riccati, AnUnreachableOscillationIsRefusedAndAReachableOneSolved) {
+  // An undamped oscillator (eigenvalues +-i, on the axis) beside an integrator x3' = u: the
+  // oscillation is reached only when B has a component in its plane (the complex Hautus test).
+  const MatrixXd A = mat(3, 3, {0, 1, 0, -1, 0, 0, 0, 0, 0});
+  try {
+    solve_care(A, mat(3, 1, {0, 0, 1}), MatrixXd::Identity(3, 3), mat(1, 1, {1}));
+    FAIL() << "an unstabilizable pair was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not stabilizable: the mode at eigenvalue "), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("1.000000i"), std::string::npos) << e.what();
+  }
+  const RiccatiSolution s = solve_care(A, mat(3, 1, {0, 1, 1}), MatrixXd::Identity(3, 3), mat(1, 1, {1}));
+  EXPECT_LT(s.max_closed_loop_real, 0);
+}
+
 TEST(Riccati, UnreachableStableModeIsNoObstacle) {
   // x1' = -x1 is not reached but decays: stabilizable; K's first entry is 0.
   const RiccatiSolution s = solve_care(mat(2, 2, {-1, 0, 0, 0}), mat(2, 1, {0, 1}), MatrixXd::Identity(2, 2), mat(1, 1, {1}));
