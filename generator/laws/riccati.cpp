@@ -131,8 +131,8 @@ RiccatiSolution solve_care(const MatrixXd& A, const MatrixXd& B, const MatrixXd&
   s.K = R_inv * B.transpose() * P;
   s.relative_residual = riccati_residual(A, S, Q, P).norm() /
                         (Q.norm() + 2 * A.norm() * P.norm() + P.norm() * P.norm() * S.norm());
-  const Eigen::EigenSolver<MatrixXd> closed(A - B * s.K);
-  s.max_closed_loop_real = closed.eigenvalues().real().maxCoeff();
+  s.closed_loop_poles = Eigen::EigenSolver<MatrixXd>(A - B * s.K, false).eigenvalues();
+  s.max_closed_loop_real = s.closed_loop_poles.real().maxCoeff();
   if (!(s.relative_residual < kResidualBound))
     throw std::invalid_argument("the Riccati solution's relative residual " + std::to_string(s.relative_residual) +
                                 " is above " + std::to_string(kResidualBound));

@@ -17,7 +17,8 @@ namespace lawgen {
 struct RiccatiSolution {
   Eigen::MatrixXd P, K;
   double relative_residual = 0;  // |Riccati residual| / (|Q| + 2 |A| |P| + |P|^2 |B R^-1 B^T|), Frobenius
-  double max_closed_loop_real = 0;  // the largest real part of eig(A - B K)
+  Eigen::VectorXcd closed_loop_poles;  // eig(A - B K)
+  double max_closed_loop_real = 0;     // their largest real part
 };
 
 // Q symmetric positive semidefinite (n x n), R symmetric positive definite (m x m).

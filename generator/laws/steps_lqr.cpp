@@ -11,8 +11,8 @@
 // with pi in it (q1 = pi/2) becomes a parameter too (q1_eq), its default the double, its exact
 // value pi/2 in every check: emitted code holds rationals only.
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
+#include <complex>
 #include <cstdio>
 #include <stdexcept>
 
@@ -166,10 +166,9 @@ void lqr(StepContext& c, TomlTable& t, StepRecord& r) {
 
   std::string weights = "Q = diag(" + numbers_text(Q.diagonal()) + ")" + (Q.isDiagonal() ? "" : " plus off-diagonal terms") +
                         ", R = diag(" + numbers_text(R.diagonal()) + ")" + (R.isDiagonal() ? "" : " plus off-diagonal terms");
-  const Eigen::EigenSolver<Eigen::MatrixXd> closed(Ad - Bd * lq.K);
   std::string poles;
   for (Eigen::Index k = 0; k < n; ++k) {
-    const auto z = closed.eigenvalues()[k];
+    const std::complex<double> z = lq.closed_loop_poles[k];
     poles += (poles.empty() ? "" : ", ") + short_number(z.real()) +
              (z.imag() == 0 ? "" : (z.imag() > 0 ? " + " : " - ") + short_number(std::abs(z.imag())) + "i");
   }
