@@ -123,29 +123,25 @@ const ClaimOutcome* find(const Expected& x) {
   return nullptr;
 }
 
-class Erratum : public ::testing::TestWithParam<size_t> {};
-
-TEST_P(Erratum, VerdictAndCorrectForm) {
-  const Expected& x = expected()[GetParam()];
-  const ClaimOutcome* c = find(x);
-  ASSERT_NE(c, nullptr) << "no claim (" << x.eq << ") '" << x.what << "' in §" << x.design;
-  EXPECT_EQ(verdict_name(c->verdict), verdict_name(x.verdict)) << c->note;
-  if (x.verdict != Verdict::Differs) return;
-  Scope s;
-  const GiNaC::ex derived = parse_free(c->derived_text, s), correct = parse_free(x.correct, s);
-  const IdentityResult same = check_identity(derived, correct);
-  EXPECT_TRUE(same.holds) << "lawgen's correct form: " << c->derived_text << "\nexpected: " << x.correct << "\n"
-                          << same.witness;
+// One test over every row (each failure names its row): ctest runs each test in a process of its
+// own, and one derivation of the PVTOL project serves them all (52 rows, 17 s each under ASan).
+TEST(Errata, EveryExpectedRowHasItsVerdictAndCorrectForm) {
+  for (const Expected& x : expected()) {
+    SCOPED_TRACE("§" + x.design + " (" + x.eq + ") " + x.what);
+    const ClaimOutcome* c = find(x);
+    if (c == nullptr) {
+      ADD_FAILURE() << "no such claim";
+      continue;
+    }
+    EXPECT_EQ(verdict_name(c->verdict), verdict_name(x.verdict)) << c->note;
+    if (x.verdict != Verdict::Differs) continue;
+    Scope s;
+    const GiNaC::ex derived = parse_free(c->derived_text, s), correct = parse_free(x.correct, s);
+    const IdentityResult same = check_identity(derived, correct);
+    EXPECT_TRUE(same.holds) << "lawgen's correct form: " << c->derived_text << "\nexpected: " << x.correct << "\n"
+                            << same.witness;
+  }
 }
-
-INSTANTIATE_TEST_SUITE_P(Thesis, Erratum, ::testing::Range<size_t>(0, expected().size()),
-                         [](const ::testing::TestParamInfo<size_t>& i) {
-                           const Expected& x = expected()[i.param];
-                           std::string n = "s" + x.design + "_eq" + x.eq + "_" + std::to_string(i.param);
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
 
 TEST(Errata, EveryClaimThatDoesNotAgreeIsExpected) {
   for (const auto& d : project().designs)
