@@ -1,10 +1,11 @@
 // lawgen: derive control laws from a plant spec and its recipes, check them, emit C++.
 //
 //   lawgen generate [SPEC] [--out DIR] [--lang cxx|c99] [--set name=value]... [--templates DIR] [--allow-read DIR]...
-//   lawgen check    [SPEC] [--set name=value]... [--allow-read DIR]...
+//   lawgen check    [SPEC] [--strict] [--json] [--set name=value]... [--allow-read DIR]...
 //
-// Exit codes (kExitCodes below, printed by --help): 0 ok, 1 a derived law fails a check, 2 bad
-// input (nothing derived or written), 3 the generator's own algebra failed, 4 internal error.
+// Exit codes (kExitCodes below, printed by --help): 0 ok, 1 a derived law fails a check (check --strict:
+// or is not shown Hurwitz everywhere), 2 bad input (nothing derived or written), 3 the generator's own
+// algebra failed, 4 internal error.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "emit/codegen.hpp"
 #include "output/atomic_file.hpp"
 #include "output/resource_path.hpp"
+#include "report/derivation_json.hpp"
 #include "report/derivation_report.hpp"
 #include "spec/errors.hpp"
 #include "spec/project.hpp"
@@ -49,7 +51,7 @@ const char* const kFooter =
     "     check: a law lawgen derived fails a decided check (its linearized closed loop is not\n"
     "     Hurwitz) on a model its design can realize; designs resting on an unrealizable step\n"
     "     (printed 'assumes' or 'not realizable') and the thesis' printed laws are findings, not\n"
-    "     failures\n"
+    "     failures; with --strict, also a derived law not decided at every point, or on such a design\n"
     "  2  bad input: a spec, recipe or command-line error; nothing derived, nothing written\n"
     "  3  the generator's own algebra failed an identity (internal derivation failure)\n"
     "  4  internal error\n"
@@ -80,6 +82,8 @@ struct Options {
   std::string cxx_namespace;   // generate: overrides the spec's [output] namespace
   std::string lang = "cxx";    // generate: the language of the generated code
   bool check_only = false;     // generate --check: write nothing, exit 1 if anything would change
+  bool strict = false;         // check --strict: every derived law not shown Hurwitz fails
+  bool json = false;           // check --json: derivation.json on stdout instead of the text
 };
 
 // Returns the SPEC option, to tell "none given" from "given empty".
@@ -282,27 +286,51 @@ bool rests_on_unrealizable(const lawgen::DesignRecord& d) {
   return false;
 }
 
+// Why a derived law's check fails under `lawgen check`: by default only a decided check that is
+// not Hurwitz on a model its design can realize; with --strict also an undecided one, one on a
+// design resting on an unrealizable step, and a failure at any point of the range. "" passes.
+std::string check_failure(const lawgen::LawCheck& lc, bool unrealizable, bool strict) {
+  if (lc.law != "derived") return "";
+  auto not_hurwitz = [](const lawgen::LawCheck& at) { return at.decided && !at.holds; };
+  const bool fails = not_hurwitz(lc) || std::any_of(lc.range.begin(), lc.range.end(), not_hurwitz);
+  if (fails && !unrealizable) return "FAILS";
+  if (!strict) return "";
+  if (unrealizable) return "FAILS (--strict: its design rests on a step the plant cannot realize)";
+  auto undecided = [](const lawgen::LawCheck& at) { return !at.decided; };
+  if (undecided(lc) || std::any_of(lc.range.begin(), lc.range.end(), undecided))
+    return "FAILS (--strict: not decided at every point)";
+  return "";
+}
+
 int run_check(const Options& o) {
   auto project = load(o);
+  int failed = 0;
+  for (const auto& d : project->designs)
+    for (const auto& lc : d.law_checks) failed += !check_failure(lc, rests_on_unrealizable(d), o.strict).empty();
+  const std::string verdict = std::to_string(failed) + " derived law check(s) FAIL" + (o.strict ? " (--strict)" : "");
+  if (o.json) {
+    std::cout << lawgen::report::derivation_json(*project, LAWGEN_VERSION);
+    if (failed > 0) std::cerr << "lawgen: " << verdict << "\n";
+    return failed > 0 ? kExitCheckFailed : 0;
+  }
   for (const auto& law : project->laws) std::cout << "law " << law.qualified_name() << ": " << law.title << "\n";
   std::cout << "\n";
   for (const auto& v : lawgen::report::design_verdicts(*project)) std::cout << v.text << "\n";
-  int failed = 0;
   for (const auto& d : project->designs) {
     std::cout << "\n" << (d.section.empty() ? "" : "§" + d.section + " ") << d.title << " (" << d.source << ")\n";
     for (const auto& a : d.assumptions) std::cout << "  assumes (not realizable): " << a << "\n";
     for (const auto& c : d.claims)
       std::cout << "  (" << c.eq << ") " << lawgen::verdict_name(c.verdict) << ": " << c.what
                 << (c.verdict == lawgen::Verdict::Agrees ? "" : "\n      " + c.note) << "\n";
-    const bool finding = rests_on_unrealizable(d);
+    const bool unrealizable = rests_on_unrealizable(d);
     for (const auto& lc : d.law_checks) {
-      // At the defaults and at every point of the declared parameter range.
-      auto fails_at = [&](const lawgen::LawCheck& at) {
-        return at.decided && !at.holds && lc.law == "derived" && !finding;
-      };
-      const bool fails = fails_at(lc) || std::any_of(lc.range.begin(), lc.range.end(), fails_at);
-      failed += fails;
-      const char* result = !lc.decided ? "undecided" : lc.holds ? "ok" : fails ? "FAILS" : "fails (a finding)";
+      const std::string failure = check_failure(lc, unrealizable, o.strict);
+      // A point of the range fails when the law fails there in the sense of the whole check.
+      auto fails_at = [&](const lawgen::LawCheck& at) { return !failure.empty() && at.decided && !at.holds; };
+      const std::string result = !failure.empty() ? failure
+                                 : !lc.decided   ? "undecided"
+                                 : lc.holds      ? "ok"
+                                                 : "fails (a finding)";
       std::cout << "  " << lc.law << " law on " << lc.model << ": " << result << ": " << lc.detail
                 << (lc.at.empty() ? "" : " [at " + lc.at + "]") << "\n";
       if (lc.region) std::cout << "    over the parameters: " << lc.region->text() << "\n";
@@ -310,7 +338,7 @@ int run_check(const Options& o) {
         std::cout << "    at " << p.at << ": " << p.verdict << (fails_at(p) ? " (FAILS)" : "") << "\n";
     }
   }
-  if (failed > 0) std::cout << "\nlawgen: " << failed << " derived law check(s) FAIL\n";
+  if (failed > 0) std::cout << "\nlawgen: " << verdict << "\n";
   return failed > 0 ? kExitCheckFailed : 0;
 }
 
@@ -352,6 +380,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI::App* check = app.add_subcommand("check", "derive and verify the laws of SPEC, print what was checked");
   CLI::Option* check_spec = add_common(check, o, found);
+  check->add_flag("--strict", o.strict,
+                  "exit 1 unless every law lawgen derived is shown Hurwitz at the defaults and at every point of "
+                  "the declared range, on a design its plant can realize (a CI gate for your own designs)");
+  check->add_flag("--json", o.json,
+                  "print the derivation report as JSON (derivation.json's format) instead of the text; the exit "
+                  "code is the same");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

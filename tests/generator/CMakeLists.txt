@@ -26,7 +26,8 @@ target_compile_definitions(generator_tests PRIVATE
   LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(generator_tests lawgen)
-lawgen_discover_tests(generator_tests LABELS symbolic)
+lawgen_discover_tests(generator_tests FILTER "-*Slow.*" LABELS symbolic)
+lawgen_discover_tests(generator_tests FILTER "*Slow.*" LABELS symbolic slow)
 
 # Per generated project (its folder and its spec): every generated function against GiNaC, and
 # the headers compiling stand-alone under the strictest warnings, for float and double. The

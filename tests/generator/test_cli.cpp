@@ -184,6 +184,39 @@ TEST(Cli, CheckOfTheShippedSpecExitsZeroWithItsFindings) {
   EXPECT_EQ(r.output.find("FAILS"), std::string::npos) << r.output;
 }
 
+TEST(Cli, CheckStrictFailsEveryDerivedLawNotShownHurwitzEverywhere) {
+  // The aircraft's thesis designs rest on unrealizable steps, the super-twisting law has no
+  // linearization: findings by default, failures under --strict.
+  const Result pvtol = run("check --strict " + kSpec);
+  EXPECT_EQ(pvtol.code, 1) << pvtol.output;
+  EXPECT_NE(pvtol.output.find("derived law on pvtol: FAILS (--strict: its design rests on a step the plant cannot "
+                              "realize)"),
+            std::string::npos)
+      << pvtol.output;
+  EXPECT_NE(pvtol.output.find("derived law on pvtol: FAILS (--strict: not decided at every point)"), std::string::npos);
+  EXPECT_NE(pvtol.output.find("derived law check(s) FAIL (--strict)"), std::string::npos);
+}
+
+// A sweep over seven derivations (a second each in release): label slow (tests/generator/CMakeLists.txt).
+TEST(CliSlow, CheckStrictPassesTheSevenBenchmarkPlants) {
+  // Their LQR laws are Hurwitz at the defaults and at every point of their ranges (what the
+  // README says).
+  for (const std::string plant : {"inertia_wheel", "cartpole", "acrobot", "pendubot", "tora", "ball_beam", "furuta"}) {
+    const Result r = run("check --strict " LAWGEN_EXAMPLES_DIR "/" + plant + "/" + plant + ".toml");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("derived law on " + plant + ": ok"), std::string::npos) << r.output;
+  }
+}
+
+TEST(Cli, CheckJsonPrintsTheShippedDerivationJson) {
+  const Result r = run("check --json " + kSpec);
+  EXPECT_EQ(r.code, 0);
+  std::ifstream in(LAWGEN_GENERATED_DIR "/report/derivation.json", std::ios::binary);
+  std::ostringstream shipped;
+  shipped << in.rdbuf();
+  EXPECT_EQ(r.output, shipped.str()) << "lawgen check --json differs from generated/report/derivation.json";
+}
+
 TEST(Cli, HelpDocumentsExitCodesAndVersionIsEverywhere) {
   for (const std::string args : {"--help", "generate --help", "check --help"}) {
     const Result r = run(args);
