@@ -38,6 +38,9 @@ function(lawgen_generated_project_tests name folder spec)
   target_link_libraries(generated_numeric_${name} PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
   target_include_directories(generated_numeric_${name} PRIVATE ${folder} ${PROJECT_SOURCE_DIR}/runtime)
   target_compile_definitions(generated_numeric_${name} PRIVATE LAWGEN_NUMERIC_SPEC="${spec}")
+  # One translation unit: the headers both files need (GiNaC, the project, the generated registry)
+  # are most of their compile time, nine projects over.
+  set_target_properties(generated_numeric_${name} PROPERTIES UNITY_BUILD ON)
   lawgen_discover_tests(generated_numeric_${name} PREFIX "${name}." LABELS numeric slow)
   # The double build also defines the extern "C" entry points (LAWGEN_GENERATED_EXTERN_C).
   foreach(scalar float double)

@@ -27,10 +27,8 @@ constexpr double kOffset = 0.05;
 constexpr double kDuration = 20.0;
 constexpr double kTolerance = 1e-3;
 
-std::unique_ptr<Project> project() { return load_project(LAWGEN_NUMERIC_SPEC, Overrides{}); }
-
 TEST(GeneratedLqr, StabilizesThePlantSampledAt1kHzWithLimitsOn) {
-  auto proj = project();
+  const auto proj = load_project(LAWGEN_NUMERIC_SPEC, Overrides{});
   int tested = 0;
   for (const auto* info : lawgen_generated::kLaws) {
     const std::string name = info->name;
