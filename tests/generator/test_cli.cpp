@@ -21,8 +21,10 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(LAWGEN_BINARY) + " " + args + " 2>&1";
+// `stderr_to`: "2>&1" merges stderr into the output, "2>/dev/null" drops it (under the sanitizers
+// LeakSanitizer reports its suppressions there).
+Result run(const std::string& args, const std::string& stderr_to = "2>&1") {
+  const std::string cmd = std::string(LAWGEN_BINARY) + " " + args + " " + stderr_to;
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -209,7 +211,7 @@ TEST(CliSlow, CheckStrictPassesTheSevenBenchmarkPlants) {
 }
 
 TEST(Cli, CheckJsonPrintsTheShippedDerivationJson) {
-  const Result r = run("check --json " + kSpec);
+  const Result r = run("check --json " + kSpec, "2>/dev/null");
   EXPECT_EQ(r.code, 0);
   std::ifstream in(LAWGEN_GENERATED_DIR "/report/derivation.json", std::ios::binary);
   std::ostringstream shipped;
