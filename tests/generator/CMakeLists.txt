@@ -16,6 +16,7 @@ add_executable(generator_tests
   test_structure.cpp
   test_hurwitz_region.cpp
   test_lqr.cpp
+  test_op_budget.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
 target_include_directories(generator_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)  # json_parse.hpp
@@ -24,6 +25,7 @@ target_compile_definitions(generator_tests PRIVATE
   LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}"
   LAWGEN_TEMPLATES_DIR="${LAWGEN_TEMPLATES_DIR}"
   LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  LAWGEN_OP_BUDGETS="${CMAKE_CURRENT_SOURCE_DIR}/op_budgets.txt"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(generator_tests lawgen)
 lawgen_discover_tests(generator_tests FILTER "-*Slow.*" LABELS symbolic)

@@ -7,7 +7,9 @@ if(TARGET lawsim)
   target_compile_definitions(readme_tests PRIVATE
     LAWSIM_EXE="$<TARGET_FILE:lawsim>"
     README_PATH="${PROJECT_SOURCE_DIR}/README.md"
-    README_NUMBERS="${CMAKE_CURRENT_SOURCE_DIR}/numbers.tsv")
+    README_NUMBERS="${CMAKE_CURRENT_SOURCE_DIR}/numbers.tsv"
+    LAWGEN_BAD_INPUTS="${PROJECT_SOURCE_DIR}/tests/generator/bad_inputs/cases.txt"
+    LAWRUN_BAD_SCENARIOS="${PROJECT_SOURCE_DIR}/tests/runtime/bad_scenarios/expected.tsv")
   add_dependencies(readme_tests lawsim)
   lawgen_discover_tests(readme_tests LABELS cli numeric quick)
 endif()

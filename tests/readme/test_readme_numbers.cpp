@@ -101,6 +101,22 @@ TEST(ReadmeNumbers, EveryQuotedNumberIsWhatTheShippedLawsimGives) {
   }
 }
 
+// The entries of a corpus table: its lines that are neither empty nor comments.
+size_t entries(const char* table) {
+  std::ifstream in(table);
+  size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty() && line[0] != '#';
+  return n;
+}
+
+TEST(ReadmeNumbers, TheHostileInputCorporaHaveTheSizesTheReadmeSays) {
+  const std::string readme = readme_text();
+  const std::string lawgen = std::to_string(entries(LAWGEN_BAD_INPUTS)) + " bad specs, recipes and command lines";
+  const std::string lawrun = "and " + std::to_string(entries(LAWRUN_BAD_SCENARIOS)) + " for lawrun";  // whitespace folded
+  EXPECT_NE(readme.find(lawgen), std::string::npos) << "README.md does not say \"" << lawgen << "\"";
+  EXPECT_NE(readme.find(lawrun), std::string::npos) << "README.md does not say \"" << lawrun << "\"";
+}
+
 TEST(ReadmeNumbers, TheSmallNumberFormatIsTheReadmes) {
   EXPECT_EQ(scientific(7.2024e-4), "7·10⁻⁴");
   EXPECT_EQ(scientific(7.6987e-8), "8·10⁻⁸");
