@@ -81,7 +81,8 @@ TEST(Dopri5, LooserToleranceTakesFewerSteps) {
 
 TEST(Dopri5, StepSizeFollowsTheSolutionsTimeScale) {
   // y' = -50 (y - cos t), y(0) = 0: a transient of time constant 0.02, then y ~ cos t.
-  const auto f = [](double t, const VectorXd& y, VectorXd& dy) { dy[0] = -50.0 * (y[0] - std::cos(t)); };
+  // `+[]` makes a function pointer: the tests share one instantiation of the templates.
+  const auto f = +[](double t, const VectorXd& y, VectorXd& dy) { dy[0] = -50.0 * (y[0] - std::cos(t)); };
   Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
   solver.start(f, 0.0, VectorXd::Zero(1));
   double smallest_early = std::numeric_limits<double>::infinity();
@@ -188,7 +189,7 @@ TEST(Dopri5, ErrorIsProportionalToTheToleranceOnAnOscillator) {
   // y'' = -y, y(0) = 1, y'(0) = 0, over about three periods. Not contractive, so the global
   // error accumulates beyond the local tolerance, but it must scale with it: 1000 times tighter
   // gives 1000 times smaller, up to a factor 2 either way.
-  const auto f = [](double, const VectorXd& y, VectorXd& dy) {
+  const auto f = +[](double, const VectorXd& y, VectorXd& dy) {
     dy[0] = y[1];
     dy[1] = -y[0];
   };
@@ -205,7 +206,7 @@ TEST(Dopri5, ErrorIsProportionalToTheToleranceOnAnOscillator) {
 
 TEST(Dopri5, GivesUpAtASingularity) {
   // y' = 1 / (1 - t) has no solution past t = 1; the step size must collapse before it.
-  const auto f = [](double t, const VectorXd&, VectorXd& dy) { dy[0] = 1.0 / (1.0 - t); };
+  const auto f = +[](double t, const VectorXd&, VectorXd& dy) { dy[0] = 1.0 / (1.0 - t); };
   Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
   solver.start(f, 0.0, VectorXd::Zero(1));
   StepStatus status = StepStatus::kAccepted;
@@ -216,7 +217,7 @@ TEST(Dopri5, GivesUpAtASingularity) {
 }
 
 TEST(Dopri5, GivesUpWhereTheRightHandSideIsNotFinite) {
-  const auto f = [](double t, const VectorXd& y, VectorXd& dy) {
+  const auto f = +[](double t, const VectorXd& y, VectorXd& dy) {
     dy[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -y[0];
   };
   Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
@@ -236,7 +237,7 @@ TEST(Dopri5, GivesUpWhereTheRightHandSideIsNotFinite) {
 }
 
 TEST(Dopri5, FailsCleanlyWhenTheStartIsNotFinite) {
-  const auto f = [](double, const VectorXd&, VectorXd& dy) { dy[0] = std::numeric_limits<double>::infinity(); };
+  const auto f = +[](double, const VectorXd&, VectorXd& dy) { dy[0] = std::numeric_limits<double>::infinity(); };
   Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
   solver.start(f, 0.0, VectorXd::Ones(1));
   EXPECT_EQ(solver.step(f, 1.0), StepStatus::kStepSizeTooSmall);
@@ -246,7 +247,7 @@ TEST(Dopri5, FailsCleanlyWhenTheStartIsNotFinite) {
 TEST(Dopri5, AFarStopTimeDoesNotForbidTheSmallStepsNearTheStart) {
   // y' = -1e8 y needs steps below the stability bound 3.3e-8, far below 16 eps t_stop = 3.6e-6:
   // the step floor must follow t and the step scale, not t_stop.
-  const auto f = [](double, const VectorXd& y, VectorXd& dy) { dy[0] = -1e8 * y[0]; };
+  const auto f = +[](double, const VectorXd& y, VectorXd& dy) { dy[0] = -1e8 * y[0]; };
   Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
   solver.start(f, 0.0, VectorXd::Ones(1));
   for (int i = 0; i < 100; ++i) ASSERT_EQ(solver.step(f, 1e9), StepStatus::kAccepted) << "step " << i;
@@ -257,7 +258,7 @@ TEST(Dopri5, AFarStopTimeDoesNotForbidTheSmallStepsNearTheStart) {
 TEST(Dopri5, FailsCleanlyWhenTheStartingStepUnderflowsToZero) {
   // f / tolerance overflows, so the starting-step heuristic gives 0: a zero step must fail, not
   // be accepted without moving t.
-  const auto f = [](double, const VectorXd&, VectorXd& dy) { dy[0] = 1e300; };
+  const auto f = +[](double, const VectorXd&, VectorXd& dy) { dy[0] = 1e300; };
   Dopri5<> solver(Dopri5Options{1e-8, 1e-10});
   solver.start(f, 0.0, VectorXd::Zero(1));
   EXPECT_EQ(solver.step(f, 1.0), StepStatus::kStepSizeTooSmall);
@@ -266,7 +267,7 @@ TEST(Dopri5, FailsCleanlyWhenTheStartingStepUnderflowsToZero) {
 
 TEST(Dopri5, WorksWithFixedSizeVectors) {
   using Vec2 = Eigen::Vector2d;
-  const auto f = [](double, const Vec2& y, Vec2& dy) { dy << y[1], -y[0]; };
+  const auto f = +[](double, const Vec2& y, Vec2& dy) { dy << y[1], -y[0]; };
   Dopri5<Vec2> solver(Dopri5Options{1e-10, 1e-10});
   solver.start(f, 0.0, Vec2(0.0, 1.0));
   while (solver.t() < 2.0) solver.step(f, 2.0);

@@ -136,11 +136,12 @@ TEST(RunClass, SimulateJudgesTumblingOverTheLastQuarterOfTheRun) {
   // theta = 15 exp(-t^2 / 25) beside a clock: 2.4 turns at the start, upright (below 0.3) from
   // t = 10 on; over 40 the last quarter is upright, so the run is bounded (the clock keeps |x|
   // from settling), not tumbling.
-  const auto plant = [](const double* x, const double*, double* x_dot) {
+  // `+[]` makes a function pointer: the tests share one instantiation of the templates.
+  const auto plant = +[](const double* x, const double*, double* x_dot) {
     x_dot[0] = -2.0 * x[1] / 25.0 * x[0];
     x_dot[1] = 1.0;
   };
-  const auto law = [](const double*, const double*, double*, double*) {};
+  const auto law = +[](const double*, const double*, double*, double*) {};
   lawsim::ClosedLoop loop(lawsim::LoopDims{2, 0, 0}, plant, law);
   lawsim::SimOptions opt;
   opt.t_end = kEnd;
@@ -204,7 +205,7 @@ void integrator_plant(const double* /*x*/, const double* u, double* x_dot) { x_d
 
 TEST(StallDetection, DopriOnASignSwitchingLawStallsWithinTheBound) {
   // x' = -sign(x): at x = 0 from t = 1 on, the right-hand side jumps at every step.
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = x[0] > 0.0 ? -1.0 : 1.0; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = x[0] > 0.0 ? -1.0 : 1.0; };
   lawsim::ClosedLoop loop(lawsim::LoopDims{1, 1, 0}, integrator_plant, law);
   lawsim::SimOptions opt;
   opt.t_end = 20.0;
@@ -222,13 +223,13 @@ TEST(StallDetection, AStiffishSmoothRunIsNotStalled) {
   // A fast mode of -2000 beside a 50 rad/s oscillation and a slow mode, over 20: dopri5 runs at
   // its stability limit (h ~ 1.6e-3, some ten thousand steps), within a factor of ten of the
   // stall bound of 2e-4, and must complete.
-  const auto plant = [](const double* x, const double*, double* x_dot) {
+  const auto plant = +[](const double* x, const double*, double* x_dot) {
     x_dot[0] = -2000.0 * (x[0] - std::cos(x[3]));
     x_dot[1] = 50.0 * x[2];
     x_dot[2] = -50.0 * x[1];
     x_dot[3] = -0.1 * x[3];
   };
-  const auto law = [](const double*, const double*, double*, double*) {};
+  const auto law = +[](const double*, const double*, double*, double*) {};
   lawsim::ClosedLoop loop(lawsim::LoopDims{4, 0, 0}, plant, law);
   lawsim::SimOptions opt;
   opt.t_end = 20.0;
@@ -239,7 +240,7 @@ TEST(StallDetection, AStiffishSmoothRunIsNotStalled) {
 }
 
 TEST(StallDetection, SampledRunsOfASignSwitchingLawDoNotStall) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = x[0] > 0.0 ? -1.0 : 1.0; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = x[0] > 0.0 ? -1.0 : 1.0; };
   lawsim::ClosedLoop loop(lawsim::LoopDims{1, 1, 0}, integrator_plant, law);
   lawsim::SimOptions opt;
   opt.method = lawsim::Method::kSampled;

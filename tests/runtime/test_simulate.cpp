@@ -45,6 +45,9 @@ struct Recorder {
   }
 };
 
+// Plants are functions and capture-free laws are function pointers (`+[]`), so most tests share
+// one closed-loop type and the simulation templates are compiled for it once, not once per lambda.
+
 // The scalar plant x' = u.
 void integrator_plant(const double* /*x*/, const double* u, double* x_dot) { x_dot[0] = u[0]; }
 
@@ -118,7 +121,7 @@ TEST(Sampled, EvaluatesTheLawOnceAtEverySampleInstant) {
 
 TEST(Sampled, AnInstantWithinRoundoffOfTheEndIsTheEnd) {
   // The period is 0.3 and 3 * 0.3 = 0.8999999999999999: no fourth sample for a sliver before 0.9.
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   SimOptions opt = options(Method::kSampled, 0.9);
   opt.sample_rate = 10.0 / 3.0;
@@ -131,7 +134,7 @@ TEST(Sampled, ALimitedActuatorSaturatesWhatThePlantReceivesNotTheRecordedCommand
   // x' = u, u = -10 x, |u| <= 0.95, sampled at 100 Hz from x = 1: while 10 x > 0.95 the plant
   // receives -0.95, so x_k = 1 - 0.0095 k for k = 0..95 (x_95 = 0.0975, x_96 = 0.088); then
   // x_{k+1} = 0.9 x_k for the remaining 104 periods. Saturated 96 of 200 periods: 48% of the time.
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -10.0 * x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -10.0 * x[0]; };
   SimOptions opt = options(Method::kSampled, 2.0);
   opt.sample_rate = 100.0;
   opt.limits = {{0, -0.95, 0.95}};
@@ -152,7 +155,7 @@ TEST(Sampled, ALimitedActuatorSaturatesWhatThePlantReceivesNotTheRecordedCommand
 }
 
 TEST(Sampled, ALimitOnAnInputThePlantHasNotIsRefused) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   SimOptions opt = options(Method::kSampled, 1.0);
   opt.sample_rate = 10.0;
@@ -169,7 +172,7 @@ TEST(Sampled, HoldsTheInputBetweenSamples) {
     seen.push_back(u[0]);
     x_dot[0] = u[0];
   };
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, plant, law);
   SimOptions opt = options(Method::kSampled, 0.5);
   opt.sample_rate = 10.0;
@@ -185,7 +188,7 @@ TEST(Sampled, HoldsTheInputBetweenSamples) {
 // --- continuous modes ---------------------------------------------------------------------------
 
 TEST(Continuous, CountsOneLawEvaluationPerRightHandSide) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   for (const Method method : {Method::kRk4, Method::kDopri5}) {
     ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
     const Summary s = lawsim::simulate(loop, options(method, 2.0), vec({1.0}), VectorXd());
@@ -199,7 +202,7 @@ TEST(Continuous, CountsOneLawEvaluationPerRightHandSide) {
 
 TEST(Continuous, IntegratesTheControllerStateAlongside) {
   // x' = u = -x, c' = x: x = x0 e^-t, c = x0 (1 - e^-t).
-  const auto law = [](const double* x, const double*, double* u, double* c_dot) {
+  const auto law = +[](const double* x, const double*, double* u, double* c_dot) {
     u[0] = -x[0];
     c_dot[0] = x[0];
   };
@@ -221,7 +224,7 @@ TEST(Continuous, IntegratesTheControllerStateAlongside) {
 
 TEST(Continuous, AddsTheDisturbanceToThePlant) {
   // With u = 0 and d = (0, cos t): v = sin t, p = 1 - cos t.
-  const auto law = [](const double*, const double*, double* u, double*) { u[0] = 0.0; };
+  const auto law = +[](const double*, const double*, double* u, double*) { u[0] = 0.0; };
   const auto disturbance = [](double t, const double*, double* d) {
     d[0] = 0.0;
     d[1] = std::cos(t);
@@ -237,7 +240,7 @@ TEST(Continuous, AddsTheDisturbanceToThePlant) {
 }
 
 TEST(Continuous, RecordingDoesNotChangeTheRun) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0] - x[1]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0] - x[1]; };
   for (const Method method : {Method::kRk4, Method::kDopri5, Method::kSampled}) {
     SimOptions opt = options(method, 5.0);
     opt.sample_rate = 50.0;
@@ -256,7 +259,7 @@ TEST(Continuous, RecordingDoesNotChangeTheRun) {
 }
 
 TEST(Continuous, OutputRowsSitOnTheGridAndEndAtTEnd) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   for (const Method method : {Method::kRk4, Method::kDopri5, Method::kSampled}) {
     ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
     SimOptions opt = options(method, 1.005);
@@ -275,7 +278,7 @@ TEST(Continuous, OutputRowsSitOnTheGridAndEndAtTEnd) {
 
 TEST(Continuous, AGridTimeWithinRoundoffOfTheEndIsLeftToTheFinalRow) {
   // 3 * 0.3 = 0.8999999999999999, just below t_end = 0.9: one row there, not two.
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   SimOptions opt = options(Method::kDopri5, 0.9);
   opt.output_dt = 0.3;
@@ -291,7 +294,7 @@ TEST(Continuous, AGridTimeWithinRoundoffOfTheEndIsLeftToTheFinalRow) {
 TEST(SimulateSummary, ExponentialDecaySettlesAtTheKnownTime) {
   // x' = -x from 2: |x| = 2 e^-t < 1e-3 from t = ln 2000. RK4 with h = 1e-3 is accurate to ~1e-13
   // here, and linear interpolation of the norm over one step is off by at most h^2 / 8.
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   SimOptions opt = options(Method::kRk4, 10.0);
   opt.step = 1e-3;
@@ -309,7 +312,7 @@ TEST(SimulateSummary, ExponentialDecaySettlesAtTheKnownTime) {
 }
 
 TEST(SimulateSummary, NotSettledBeforeTheSettlingTime) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   const Summary s = lawsim::simulate(loop, options(Method::kDopri5, 7.5), vec({2.0}), VectorXd());
   EXPECT_EQ(s.termination, Termination::kCompleted);
@@ -320,7 +323,7 @@ TEST(SimulateSummary, NotSettledBeforeTheSettlingTime) {
 TEST(SimulateSummary, PeakInputAndMaxStateOfAnOscillator) {
   // p'' = -p from (0, 1): p = sin t, v = cos t, u = -sin t. Over [0, 4] the peaks are 1 at
   // t = pi/2; the step points miss the peak by at most h/2, i.e. by at most 1 - cos(h/2).
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{2, 1, 0}, double_integrator, law);
   SimOptions opt = options(Method::kRk4, 4.0);
   opt.step = 1e-2;
@@ -335,7 +338,7 @@ TEST(SimulateSummary, PeakInputAndMaxStateOfAnOscillator) {
 
 TEST(SimulateSummary, GrowthIsFlaggedAsDivergedWhereTheNormPassesTheBound) {
   // x' = x from 1 passes 1e6 at ln 1e6; detection is at the first step end past it.
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   SimOptions opt = options(Method::kRk4, 30.0);
   opt.step = 1e-3;
@@ -353,7 +356,7 @@ TEST(SimulateSummary, GrowthIsFlaggedAsDivergedWhereTheNormPassesTheBound) {
 }
 
 TEST(SimulateSummary, DivergenceWorksTheSameInEveryMethod) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = x[0]; };
   for (const Method method : {Method::kDopri5, Method::kSampled}) {
     ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
     SimOptions opt = options(method, 30.0);
@@ -370,7 +373,7 @@ TEST(SimulateSummary, DivergenceWorksTheSameInEveryMethod) {
 
 TEST(SimulateSummary, NonFiniteInputStopsTheRun) {
   // x' = u = -x from 1, but the law breaks down below 0.5 (at t = ln 2).
-  const auto law = [](const double* x, const double*, double* u, double*) {
+  const auto law = +[](const double* x, const double*, double* u, double*) {
     u[0] = x[0] < 0.5 ? std::numeric_limits<double>::quiet_NaN() : -x[0];
   };
   {
@@ -396,7 +399,7 @@ TEST(SimulateSummary, NonFiniteInputStopsTheRun) {
 }
 
 TEST(SimulateSummary, ADivergentStartStopsAtOnce) {
-  const auto law = [](const double*, const double*, double* u, double*) {
+  const auto law = +[](const double*, const double*, double* u, double*) {
     u[0] = std::numeric_limits<double>::infinity();
   };
   for (const Method method : {Method::kRk4, Method::kDopri5, Method::kSampled}) {
@@ -415,7 +418,7 @@ TEST(SimulateSummary, ADivergentStartStopsAtOnce) {
 }
 
 TEST(SimulateSummary, StopsAtTheStepLimit) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   SimOptions opt = options(Method::kRk4, 1.0);
   opt.max_steps = 10;
@@ -467,7 +470,7 @@ TEST(SimulateOptions, RejectsOutOfRangeValues) {
 }
 
 TEST(SimulateOptions, RejectsMismatchedInitialConditions) {
-  const auto law = [](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
+  const auto law = +[](const double* x, const double*, double* u, double*) { u[0] = -x[0]; };
   ClosedLoop loop(LoopDims{1, 1, 0}, integrator_plant, law);
   EXPECT_THROW(lawsim::simulate(loop, options(Method::kDopri5, 1.0), vec({1.0, 2.0}), VectorXd()), std::invalid_argument);
   EXPECT_THROW(lawsim::simulate(loop, options(Method::kDopri5, 1.0), vec({1.0}), vec({0.0})), std::invalid_argument);
