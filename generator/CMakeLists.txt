@@ -7,7 +7,9 @@ add_library(lawgen_core STATIC
   spec/plant_spec.cpp
   spec/project.cpp
   symbolic/functions.cpp
+  symbolic/names.cpp
   symbolic/parse.cpp
+  symbolic/scope.cpp
   symbolic/lie.cpp
   symbolic/traverse.cpp
   symbolic/evaluate.cpp

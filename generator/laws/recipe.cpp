@@ -15,6 +15,7 @@
 #include "model/integrator_chain.hpp"
 #include "spec/parameters.hpp"
 #include "spec/toml_table.hpp"
+#include "symbolic/names.hpp"
 #include "symbolic/evaluate.hpp"
 #include "symbolic/functions.hpp"
 #include "symbolic/lie.hpp"

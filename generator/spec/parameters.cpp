@@ -1,5 +1,7 @@
 #include "spec/parameters.hpp"
 
+#include "symbolic/names.hpp"
+
 namespace lawgen {
 
 GiNaC::realsymbol declare_symbol(Scope& scope, const std::string& name, const Location& where,

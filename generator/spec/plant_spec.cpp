@@ -6,6 +6,7 @@
 
 #include "model/lagrange.hpp"
 #include "spec/parameters.hpp"
+#include "symbolic/names.hpp"
 #include "symbolic/traverse.hpp"
 
 namespace lawgen {

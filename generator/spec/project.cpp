@@ -5,6 +5,7 @@
 
 #include "laws/recipe.hpp"
 #include "spec/plant_spec.hpp"
+#include "symbolic/names.hpp"
 #include "symbolic/parse.hpp"
 #include "spec/toml_table.hpp"
 #include "util/fnv1a.hpp"

@@ -2,162 +2,13 @@
 
 #include <cctype>
 #include <map>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "symbolic/functions.hpp"
+#include "symbolic/names.hpp"
 
 namespace lawgen {
-
-namespace {
-
-const std::set<std::string>& greek_letters() {
-  static const std::set<std::string> names{
-      "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
-      "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
-      "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega"};
-  return names;
-}
-
-// A name becomes a C and C++ identifier in the generated code (a local, a namespace, part of a
-// function name), so every name the generated code could read differently is refused.
-const std::set<std::string>& reserved_names() {
-  static const std::set<std::string> names{
-      // C++20 keywords and alternative tokens ([lex.key], [lex.digraph]).
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case",
-      "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const",
-      "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await", "co_return",
-      "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast", "else", "enum",
-      "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if", "inline", "int",
-      "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
-      "or_eq", "private", "protected", "public", "register", "reinterpret_cast", "requires", "return",
-      "short", "signed", "sizeof", "static", "static_assert", "static_cast", "struct", "switch",
-      "template", "this", "thread_local", "throw", "true", "try", "typedef", "typeid", "typename",
-      "union", "unsigned", "using", "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
-      // C keywords that C++ lacks (C99 to C23; the others begin with '_', which no name may).
-      "restrict", "typeof", "typeof_unqual",
-      // Names the emitted code declares or calls besides the expression language's functions: the
-      // arguments, the scalar type, libm's functions and their float forms (C calls sinf, ...).
-      "Scalar", "std", "state", "input", "params", "ctrl", "ctrl_dot", "state_dot", "monitor", "out",
-      "copysign", "fmin", "fmax", "fabs", "sinf", "cosf", "tanf", "expf", "logf", "sqrtf", "atanf",
-      "atan2f", "tanhf", "sinhf", "coshf", "asinf", "acosf", "powf", "copysignf", "fminf", "fmaxf",
-      "fabsf",
-      // Macros that <cmath> (GCC's and clang's C++17) and <math.h> (C99 and GNU C11) define, or the
-      // compilers predefine, apart from the families refused by prefix (reserved_name_prefixes):
-      // a local of such a name would be rewritten by the preprocessor.
-      "BIG_ENDIAN", "BYTE_ORDER", "EXIT_FAILURE", "EXIT_SUCCESS", "FD_CLR", "FD_ISSET", "FD_SET",
-      "FD_SETSIZE", "FD_ZERO", "INFINITY", "LITTLE_ENDIAN", "MATH_ERREXCEPT", "MATH_ERRNO", "MAXFLOAT",
-      "MB_CUR_MAX", "NAN", "NFDBITS", "NULL", "PDP_ENDIAN", "RAND_MAX", "WCONTINUED", "WEXITED",
-      "WEXITSTATUS", "WIFCONTINUED", "WIFEXITED", "WIFSIGNALED", "WIFSTOPPED", "WNOHANG", "WNOWAIT",
-      "WSTOPPED", "WSTOPSIG", "WTERMSIG", "WUNTRACED", "alloca", "be16toh", "be32toh", "be64toh",
-      "fpclassify", "htobe16", "htobe32", "htobe64", "htole16", "htole32", "htole64", "isfinite",
-      "isgreater", "isgreaterequal", "isinf", "isless", "islessequal", "islessgreater", "isnan",
-      "isnormal", "issubnormal", "isunordered", "le16toh", "le32toh", "le64toh", "linux", "math_errhandling",
-      "signbit", "unix", "i386", "errno", "assert",
-      // Functions and constants of the expression language.
-      "sin", "cos", "tan", "exp", "log", "sqrt", "abs", "sign", "sat", "atan", "atan2", "tanh",
-      "sinh", "cosh", "asin", "acos", "pow", "sign_nz", "Pi", "Euler", "Catalan", "I", "D"};
-  return names;
-}
-
-// Macro families of <math.h> (M_PI, FP_NAN, HUGE_VALF, SNANF, ...) and lawgen's own macros
-// (LAWGEN_GENERATED_..._H guards, LAWGEN_GENERATED_C_API).
-constexpr const char* kReservedPrefixes[] = {"M_", "FP_", "HUGE_VAL", "SNAN", "LAWGEN_"};
-
-}  // namespace
-
-GiNaC::realsymbol Scope::declare(const std::string& name, const std::string& latex) {
-  if (names_.count(name)) throw std::invalid_argument("symbol '" + name + "' declared twice");
-  GiNaC::realsymbol s(name, latex.empty() ? default_latex(name) : latex);
-  names_[name] = s;
-  if (!latex.empty()) latex_[name] = latex;
-  return s;
-}
-
-void Scope::define(const std::string& name, const GiNaC::ex& value) {
-  if (names_.count(name)) throw std::invalid_argument("name '" + name + "' defined twice");
-  names_[name] = value;
-}
-
-bool Scope::contains(const std::string& name) const {
-  return names_.count(name) || (parent_ && parent_->contains(name));
-}
-
-GiNaC::ex Scope::lookup(const std::string& name) const {
-  auto it = names_.find(name);
-  if (it != names_.end()) return it->second;
-  if (parent_) return parent_->lookup(name);
-  throw std::out_of_range("unknown name '" + name + "'");
-}
-
-GiNaC::realsymbol Scope::symbol(const std::string& name) const {
-  const GiNaC::ex e = lookup(name);
-  if (!GiNaC::is_a<GiNaC::realsymbol>(e)) throw std::out_of_range("'" + name + "' is not a symbol");
-  return GiNaC::ex_to<GiNaC::realsymbol>(e);
-}
-
-std::string Scope::latex_of(const std::string& name) const {
-  auto it = latex_.find(name);
-  if (it != latex_.end()) return it->second;
-  if (parent_ && parent_->contains(name)) return parent_->latex_of(name);
-  return default_latex(name);
-}
-
-GiNaC::symtab Scope::table() const {
-  GiNaC::symtab t = parent_ ? parent_->table() : GiNaC::symtab{};
-  for (const auto& [name, value] : names_) t[name] = value;
-  return t;
-}
-
-std::string default_latex(const std::string& name) {
-  // Split "base[_]digits" and "base_suffix".
-  std::string base = name, sub;
-  auto us = name.find('_');
-  if (us != std::string::npos && us > 0 && us + 1 < name.size()) {
-    base = name.substr(0, us);
-    sub = name.substr(us + 1);
-  } else {
-    size_t i = name.size();
-    while (i > 0 && std::isdigit(static_cast<unsigned char>(name[i - 1]))) --i;
-    if (i > 0 && i < name.size()) {
-      base = name.substr(0, i);
-      sub = name.substr(i);
-    }
-  }
-  auto spell = [](const std::string& s) {
-    if (s == "eps") return std::string("\\epsilon");
-    if (greek_letters().count(s)) return "\\" + s;
-    return s.size() > 1 ? "\\mathrm{" + s + "}" : s;
-  };
-  if (sub == "hat") return "\\hat{" + spell(base) + "}";
-  if (sub == "tilde") return "\\tilde{" + spell(base) + "}";
-  if (sub == "dot") return "\\dot{" + spell(base) + "}";
-  if (sub == "ddot") return "\\ddot{" + spell(base) + "}";
-  if (sub.empty()) return spell(base);
-  return spell(base) + "_{" + (sub.size() > 1 && !std::isdigit(static_cast<unsigned char>(sub[0]))
-                                   ? spell(sub)
-                                   : sub) +
-         "}";
-}
-
-bool is_valid_symbol_name(const std::string& name, std::string* why) {
-  auto fail = [&](const std::string& w) {
-    if (why) *why = w;
-    return false;
-  };
-  if (name.empty()) return fail("empty name");
-  if (!(std::isalpha(static_cast<unsigned char>(name[0])))) return fail("must start with a letter");
-  for (char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
-      return fail("may contain only letters, digits and '_'");
-  if (reserved_names().count(name))
-    return fail("'" + name + "' is reserved (a keyword, a function or a macro of the generated code's C/C++)");
-  for (const char* prefix : kReservedPrefixes)
-    if (name.rfind(prefix, 0) == 0)
-      return fail("names beginning with '" + std::string(prefix) + "' are reserved (macros of <math.h> or lawgen)");
-  return true;
-}
 
 namespace {
 
@@ -221,15 +72,6 @@ Literal read_literal(const std::string& text, size_t& i) {
   if (lit.digits.empty()) lit.digits = "0";
   lit.shift = exp10 - static_cast<long>(frac.size());
   return lit;
-}
-
-// The functions of the expression language and their number of arguments.
-const std::map<std::string, size_t>& function_arity() {
-  static const std::map<std::string, size_t> arity{
-      {"sin", 1},  {"cos", 1},  {"tan", 1},  {"exp", 1},  {"log", 1},  {"sqrt", 1},  {"abs", 1},
-      {"sign", 1}, {"sat", 1},  {"atan", 1}, {"tanh", 1}, {"sinh", 1}, {"cosh", 1},  {"asin", 1},
-      {"acos", 1}, {"sign_nz", 1}, {"atan2", 2}, {"pow", 2}};
-  return arity;
 }
 
 // Recursive descent over the expression language, building GiNaC expressions directly:
@@ -345,7 +187,7 @@ class ExpressionReader {
       const std::string name = text_.substr(at, pos_ - at);
       skip_space();
       if (pos_ < text_.size() && text_[pos_] == '(') return call(name, at);
-      if (function_arity().count(name)) fail(at, "'" + name + "' is a function: write " + name + "(...)");
+      if (expression_functions().count(name)) fail(at, "'" + name + "' is a function: write " + name + "(...)");
       if (!scope_.contains(name))
         throw SpecError(where_, "undeclared symbol '" + excerpt(name) + "' in expression '" + excerpt(text_) + "'");
       return scope_.lookup(name);
@@ -362,8 +204,8 @@ class ExpressionReader {
   }
 
   GiNaC::ex call(const std::string& name, size_t at) {
-    const auto known = function_arity().find(name);
-    if (known == function_arity().end())
+    const auto known = expression_functions().find(name);
+    if (known == expression_functions().end())
       fail(at, scope_.contains(name) ? "'" + excerpt(name) + "' is not a function"
                                      : "unknown function '" + excerpt(name) + "'");
     ++pos_;  // '('

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "symbolic/functions.hpp"
+#include "symbolic/names.hpp"
 #include "symbolic/parse.hpp"
 
 namespace lawgen {
