@@ -1,6 +1,7 @@
 // lawgen: derive control laws from a plant spec and its recipes, check them, emit C++.
 //
-//   lawgen generate [SPEC] [--out DIR] [--lang cxx|c99] [--set name=value]... [--templates DIR] [--allow-read DIR]...
+//   lawgen generate [SPEC] [--out DIR] [--lang cxx|c99] [--set name=value]... [--fold name]... [--templates DIR]
+//                   [--allow-read DIR]...
 //   lawgen check    [SPEC] [--strict] [--json] [--set name=value]... [--allow-read DIR]...
 //
 // Exit codes (kExitCodes below, printed by --help): 0 ok, 1 a derived law fails a check (check --strict:
@@ -76,6 +77,7 @@ struct Options {
   std::string out = "generated";
   std::string templates;
   std::vector<std::string> set;
+  std::vector<std::string> fold;  // generate: parameters written into the laws' code as constants
   std::vector<std::string> allow_read;
   std::string depfile;         // generate: also write a Make-style depfile here
   std::string depfile_target;  // the file the depfile's rule is for; empty: OUT/MANIFEST
@@ -100,7 +102,7 @@ CLI::Option* add_common(CLI::App* cmd, Options& o, const Resources& found) {
 }
 
 std::unique_ptr<lawgen::Project> load(const Options& o) {
-  return lawgen::load_project(o.spec, lawgen::Overrides::parse(o.set), o.allow_read);
+  return lawgen::load_project(o.spec, lawgen::Overrides::parse(o.set, o.fold), o.allow_read);
 }
 
 // Why the output could not be written into `out`, or "": the nearest existing folder on the way
@@ -357,6 +359,12 @@ int main(int argc, char** argv) {
   CLI::App* gen = app.add_subcommand("generate", "derive the laws of SPEC and write generated code to --out");
   CLI::Option* gen_spec = add_common(gen, o, found);
   gen->add_option("--out", o.out, "output folder")->capture_default_str();
+  gen->add_option("--fold", o.fold,
+                  "write a parameter's value (its default, after --set) into the laws' code as a constant "
+                  "(repeatable): fixed-gain firmware, fewer operations. Named as for --set: a plant parameter "
+                  "(a constant in every law; the plant's code stays parametric), the one law's that has it, "
+                  "law.name, or law.* for all of law `law`'s own. The header keeps params[i] but does not "
+                  "read it, and marks it ParamConstraint::kFixed; lawsim and lawrun refuse another value");
   gen->add_option("--templates", o.templates, "templates folder")->default_str(found.templates.describe());
   gen->add_option("--depfile", o.depfile,
                   "also write a Make-style depfile: OUT/MANIFEST depends on SPEC, its recipes and included files, "

@@ -160,12 +160,17 @@ mstch::map banner(const CodegenOptions& o, const Project& project, const std::st
     h.field(a);
     overrides += (overrides.empty() ? "--set " : " --set ") + a;
   }
+  for (const auto& f : project.folds) {
+    h.field("--fold " + f);
+    overrides += (overrides.empty() ? "--fold " : " --fold ") + f;
+  }
   // The project's fingerprint has them already; a source file's gets them here.
-  const std::string fingerprint = project.overrides.empty() || hash == project.fingerprint ? hash : h.hex();
+  const bool plain = project.overrides.empty() && project.folds.empty();
+  const std::string fingerprint = plain || hash == project.fingerprint ? hash : h.hex();
   return mstch::map{{"version", o.version},
                     {"spec", text_node(spec)},
                     {"spec_hash", fingerprint},
-                    {"has_overrides", !project.overrides.empty()},
+                    {"has_overrides", !plain},
                     {"overrides", text_node(overrides)},
                     {"cxx_namespace", o.cxx_namespace},
                     {"macro_prefix", upper(o.cxx_namespace)}};
@@ -180,36 +185,44 @@ std::string with_unit(const std::string& name, const std::string& unit) {
   return unit.empty() ? name : name + " [" + unit + "]";
 }
 
-std::vector<std::string> param_doc(const std::vector<const Parameter*>& params) {
+// Whether a header's code has `p` as a constant: a law's, when it was folded (--fold); a
+// plant's code never folds.
+enum class Folding { kPlant, kLaw };
+bool is_folded(const Parameter& p, Folding folding) { return folding == Folding::kLaw && p.folded; }
+
+std::vector<std::string> param_doc(const std::vector<const Parameter*>& params, Folding folding) {
   std::vector<std::string> out;
   for (size_t i = 0; i < params.size(); ++i) {
     const Parameter& p = *params[i];
     out.push_back("params[" + std::to_string(i) + "] " + p.name + " = " + double_literal(p.value) +
-                  (p.unit.empty() ? "" : " " + p.unit) + (p.description.empty() ? "" : ": " + p.description));
+                  (p.unit.empty() ? "" : " " + p.unit) + (p.description.empty() ? "" : ": " + p.description) +
+                  (is_folded(p, folding) ? " [folded: the code has this value; params[" + std::to_string(i) +
+                                               "] is not read]"
+                                         : ""));
   }
   return out;
 }
 
-// The ParamConstraint of each parameter, for kParamConstraints (positive implies nonzero).
-std::string constraint_list(const std::vector<const Parameter*>& params) {
+// The constraint of each parameter: kFixed (FIXED in C99) when folded, else positive (which
+// implies nonzero), nonzero or none.
+const char* constraint_name(const Parameter& p, Folding folding) {
+  return is_folded(p, folding) ? "Fixed" : p.positive ? "Positive" : p.nonzero ? "Nonzero" : "None";
+}
+
+// For kParamConstraints.
+std::string constraint_list(const std::vector<const Parameter*>& params, Folding folding) {
   std::string s;
-  for (size_t i = 0; i < params.size(); ++i) {
-    const char* constraint = params[i]->positive  ? "ParamConstraint::kPositive"
-                             : params[i]->nonzero ? "ParamConstraint::kNonzero"
-                                                  : "ParamConstraint::kNone";
-    s += (i ? ", " : "") + std::string(constraint);
-  }
+  for (size_t i = 0; i < params.size(); ++i)
+    s += (i ? ", " : "") + std::string("ParamConstraint::k") + constraint_name(*params[i], folding);
   return s;
 }
 
 // The same for C99, for the <PREFIX>_PARAM_CONSTRAINTS macro (enumerators of the C template's
 // <MACRO_PREFIX>_PARAM_* enum).
-std::string c_constraint_list(const std::vector<const Parameter*>& params, const Target& t) {
+std::string c_constraint_list(const std::vector<const Parameter*>& params, Folding folding, const Target& t) {
   std::string s;
-  for (size_t i = 0; i < params.size(); ++i) {
-    const char* constraint = params[i]->positive ? "POSITIVE" : params[i]->nonzero ? "NONZERO" : "NONE";
-    s += (i ? ", " : "") + t.namespace_macro + "_PARAM_" + constraint;
-  }
+  for (size_t i = 0; i < params.size(); ++i)
+    s += (i ? ", " : "") + t.namespace_macro + "_PARAM_" + upper(constraint_name(*params[i], folding));
   return s;
 }
 
@@ -263,8 +276,8 @@ mstch::array default_assignments(const std::vector<const Parameter*>& params, CS
 
 // What the plant and law templates of both languages share: counts, names, parameters and their
 // defaults and constraints, and the index constants (Identifiers refuses collisions).
-mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& params, const Target& t,
-                          Identifiers& cxx, Identifiers& c) {
+mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& params, Folding folding,
+                          const Target& t, Identifiers& cxx, Identifiers& c) {
   reserve_fixed(t, cxx, c);
   std::vector<std::string> pnames;
   std::vector<double> defaults;
@@ -292,9 +305,9 @@ mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& p
                     {"input_names", name_list(inputs)},
                     {"param_names", name_list(pnames)},
                     {"param_defaults", constant_list(defaults)},
-                    {"param_constraints", constraint_list(params)},
-                    {"c_param_constraints", c_constraint_list(params, t)},
-                    {"param_doc", text_nodes(param_doc(params))},
+                    {"param_constraints", constraint_list(params, folding)},
+                    {"c_param_constraints", c_constraint_list(params, folding, t)},
+                    {"param_doc", text_nodes(param_doc(params, folding))},
                     {"state_list", text_node(documented(states))},
                     {"input_list", text_node(documented(inputs))},
                     {"states", index_constants(states, "state", "state", t, cxx, c)},
@@ -319,7 +332,7 @@ std::string render_plant(const Project& project, const Plant& p, const TemplateS
 
   const Target target = target_for(o, p.name);
   Identifiers cxx(p.source, "plant " + p.name), c(p.source, "plant " + p.name);
-  mstch::map ctx = header_context(p, params, target, cxx, c);
+  mstch::map ctx = header_context(p, params, Folding::kPlant, target, cxx, c);
   const SourceFile* src = source(project, p.source);
   const auto angles = p.angle_states();
   std::string angle_list;
@@ -355,22 +368,29 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   std::vector<GiNaC::ex> psyms;
   for (const auto& prm : p.params) params.push_back(&prm);
   for (const auto& prm : l.params) params.push_back(&prm);
-  for (const auto* prm : params) psyms.push_back(prm->symbol);
+  // A folded parameter is the exact rational its value stands for: the products of folded gains
+  // are computed at generation, once, instead of at every call.
+  GiNaC::exmap folded;
+  for (const auto* prm : params) {
+    psyms.push_back(prm->symbol);
+    if (prm->folded) folded[prm->symbol] = exact_value(prm->value);
+  }
   std::vector<GiNaC::ex> ctrl(l.ctrl_state.begin(), l.ctrl_state.end());
 
   const FunctionDef eval{"eval", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}},
-                         {{"input", l.output}, {"ctrl_dot", l.ctrl_rhs}}};
+                         {{"input", l.output}, {"ctrl_dot", l.ctrl_rhs}}, folded};
   std::vector<GiNaC::ex> mon;
   std::vector<std::string> mon_names;
   for (const auto& m : l.monitors) {
     mon.push_back(m.value);
     mon_names.push_back(m.name);
   }
-  const FunctionDef monitors{"monitors", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}}, {{"monitor", mon}}};
+  const FunctionDef monitors{"monitors", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}}, {{"monitor", mon}},
+                             folded};
 
   std::vector<GiNaC::ex> init = l.ctrl_init_expr;
   init.resize(l.ctrl_state.size(), 0);
-  const FunctionDef init_fn{"ctrl_init", {{"params", psyms}}, {{"ctrl", init}}};
+  const FunctionDef init_fn{"ctrl_init", {{"params", psyms}}, {{"ctrl", init}}, folded};
 
   std::vector<std::string> eval_doc = {"The law " + l.qualified_name() + ": " + l.title + "."};
   for (const auto& d : l.definition) eval_doc.push_back(d);
@@ -408,7 +428,7 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   for (const auto& a : l.also_from)
     if (const SourceFile* s = source(project, a)) srcs.push_back(s);
   Identifiers cxx(l.source, "law " + l.qualified_name()), c(l.source, "law " + l.qualified_name());
-  mstch::map ctx = header_context(p, params, target, cxx, c);
+  mstch::map ctx = header_context(p, params, Folding::kLaw, target, cxx, c);
   const auto ctrl_names = names_of(l.ctrl_state);
   merge(ctx, mstch::map{{"namespace", l.identifier()},
                         {"qualified_name", l.qualified_name()},

@@ -43,14 +43,17 @@ const std::set<std::string>& functions() {
 
 bool is_supported_function(const std::string& name) { return functions().count(name) > 0; }
 
-ExprGraph::ExprGraph(std::vector<ex> symbols, std::vector<std::string> names)
-    : symbols_(std::move(symbols)), names_(std::move(names)) {
+ExprGraph::ExprGraph(std::vector<ex> symbols, std::vector<std::string> names, const GiNaC::exmap& constants)
+    : symbols_(std::move(symbols)), names_(std::move(names)), constants_(constants) {
   if (symbols_.size() != names_.size()) throw std::invalid_argument("ExprGraph: symbols and names differ in size");
   for (size_t i = 0; i < symbols_.size(); ++i) {
     if (!GiNaC::is_a<GiNaC::symbol>(symbols_[i])) throw std::invalid_argument("ExprGraph: input is not a symbol");
     if (!symbol_index_.emplace(symbols_[i], static_cast<int>(i)).second)
       throw std::invalid_argument("ExprGraph: symbol '" + names_[i] + "' given twice");
   }
+  for (const auto& [symbol, value] : constants_)
+    if (!symbol_index_.count(symbol) || !GiNaC::is_a<numeric>(value) || !GiNaC::ex_to<numeric>(value).is_rational())
+      throw std::invalid_argument("ExprGraph: a constant must be an input with a rational value");
 }
 
 bool ExprGraph::before(NodeKind parent, int a, int b) const {
@@ -171,6 +174,8 @@ int ExprGraph::convert(const ex& e) {
       throw std::invalid_argument("ExprGraph: non-rational constant " + rational_text(v) +
                                   " (lawgen keeps constants exact)");
     id = number(v);
+  } else if (auto folded = constants_.find(e); folded != constants_.end()) {
+    id = number(GiNaC::ex_to<numeric>(folded->second));
   } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
     auto it = symbol_index_.find(e);
     if (it == symbol_index_.end())
@@ -186,10 +191,13 @@ int ExprGraph::convert(const ex& e) {
     for (size_t i = 0; i < e.nops(); ++i) {
       const ex t = e.op(i);
       if (GiNaC::is_a<numeric>(t)) n.value += GiNaC::ex_to<numeric>(t);
-      else n.args.push_back(convert(t));
+      else if (const int a = convert(t); node(a).kind == NodeKind::Number) n.value += node(a).value;  // folded
+      else n.args.push_back(a);
     }
     if (!n.value.is_rational()) throw std::invalid_argument("ExprGraph: non-rational constant term");
-    id = intern(std::move(n));
+    if (n.args.empty()) id = number(n.value);
+    else if (n.args.size() == 1 && n.value.is_zero()) id = n.args[0];
+    else id = intern(std::move(n));
   } else if (GiNaC::is_a<GiNaC::mul>(e)) {
     Node n;
     n.kind = NodeKind::Mul;
@@ -197,7 +205,8 @@ int ExprGraph::convert(const ex& e) {
     for (size_t i = 0; i < e.nops(); ++i) {
       const ex t = e.op(i);
       if (GiNaC::is_a<numeric>(t)) n.value *= GiNaC::ex_to<numeric>(t);
-      else n.args.push_back(convert(t));
+      else if (const int a = convert(t); node(a).kind == NodeKind::Number) n.value *= node(a).value;  // folded
+      else n.args.push_back(a);
     }
     if (!n.value.is_rational()) throw std::invalid_argument("ExprGraph: non-rational coefficient");
     for (int& a : n.args) {
@@ -205,7 +214,8 @@ int ExprGraph::convert(const ex& e) {
       a = normal;
       if (negated) n.value = -n.value;
     }
-    if (n.args.size() == 1 && n.value == 1) id = n.args[0];
+    if (n.args.empty() || n.value.is_zero()) id = number(n.value);
+    else if (n.args.size() == 1 && n.value == 1) id = n.args[0];
     else id = intern(std::move(n));
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
     const ex expo = e.op(1);
@@ -214,6 +224,12 @@ int ExprGraph::convert(const ex& e) {
       n.kind = NodeKind::Pow;
       n.value = GiNaC::ex_to<numeric>(expo);
       n.args.push_back(convert(e.op(0)));
+      const Node& base = node(n.args[0]);
+      if (base.kind == NodeKind::Number && n.value.is_integer() && !(base.value.is_zero() && n.value.is_negative())) {
+        const numeric folded = GiNaC::pow(base.value, n.value);  // a folded base: rational to an integer power
+        memo_.emplace(e, number(folded));
+        return memo_.at(e);
+      }
       bool negated = false;
       if (n.value.is_integer()) std::tie(n.args[0], negated) = sign_normal(n.args[0]);
       id = intern(std::move(n));

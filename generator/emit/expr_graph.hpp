@@ -44,7 +44,13 @@ struct Node {
 class ExprGraph {
  public:
   // `symbols` are the inputs expressions may use, in the order that sorts terms (states first).
-  explicit ExprGraph(std::vector<GiNaC::ex> symbols, std::vector<std::string> names);
+  // `constants` are inputs with a value fixed at generation (folded parameters): each becomes a
+  // number, and every sum, product or integer power of numbers is computed here, exactly, so
+  // that c1*c2 + 1 costs nothing at run time. Folding after conversion keeps the structure:
+  // substituting numbers into the GiNaC expression instead would let GiNaC distribute them over
+  // sums, (c1*c2 + 1)*(x - eps*sin(theta)) -> 5/4*x - 5/4*eps*sin(theta), and lose the sharing.
+  explicit ExprGraph(std::vector<GiNaC::ex> symbols, std::vector<std::string> names,
+                     const GiNaC::exmap& constants = {});
 
   // Converts an expression; throws std::invalid_argument on a symbol that is not an input, a
   // floating-point constant, a formal derivative or an unsupported function.
@@ -76,6 +82,7 @@ class ExprGraph {
   std::vector<GiNaC::ex> symbols_;
   std::vector<std::string> names_;
   std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> symbol_index_;
+  GiNaC::exmap constants_;
   std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> memo_;
   std::unordered_map<std::uint64_t, int> by_hash_;
   std::vector<Node> nodes_;

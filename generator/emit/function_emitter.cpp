@@ -18,7 +18,7 @@ EmittedFunction emit_function(const FunctionDef& def, const Dialect& dialect) {
       slot.emplace_back(a, i);
     }
 
-  ExprGraph graph(symbols, names);
+  ExprGraph graph(symbols, names, def.constants);
   std::vector<int> roots;
   for (const auto& out : def.outputs)
     for (const auto& v : out.values) {

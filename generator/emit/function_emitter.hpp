@@ -26,6 +26,9 @@ struct FunctionDef {
   std::string name;
   std::vector<ArrayIn> inputs;
   std::vector<ArrayOut> outputs;
+  // Inputs whose values the code holds as numbers (folded parameters, `lawgen generate --fold`):
+  // symbol -> exact rational. Their array entries are not read.
+  GiNaC::exmap constants = {};
 };
 
 struct EmittedFunction {

@@ -24,6 +24,7 @@ struct Parameter {
   std::string unit;       // `unit = "kg"`, "" when not declared; shown in the generated headers
   bool positive = false;  // must be > 0 (masses, gains)
   bool nonzero = false;   // must be != 0 (eps: the thesis' transforms divide by it)
+  bool folded = false;    // `--fold`: a constant in the laws' code (the plant's stays parametric)
   Location where;         // where it was declared, for error messages
   // The parameter range every stability verdict is also computed over (`check_at = [...]`).
   std::vector<double> check_at;

@@ -54,6 +54,7 @@ Parameter read_parameter(TomlTable& table, const std::string& name, Scope& scope
     p.value = v->value;
     p.where = Location{"--set", v->key, 0, 0};
   }
+  p.folded = law.empty() ? overrides.folds(name) : overrides.folds(law, name);
   validate_parameter(p);
   p.symbol = declare_symbol(scope, name, table.where(name), latex);
   return p;

@@ -148,6 +148,7 @@ std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides ov
   }
   overrides.finish(project->parameter_names());
   project->overrides = overrides.canonical();
+  project->folds = overrides.canonical_folds();
 
   Fnv1a all;
   for (const auto& s : project->sources) {
@@ -155,6 +156,7 @@ std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides ov
     all.field(s.fingerprint);
   }
   for (const auto& a : project->overrides) all.field("--set " + a);
+  for (const auto& f : project->folds) all.field("--fold " + f);
   project->fingerprint = all.hex();
   return project;
 }

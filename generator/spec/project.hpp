@@ -58,6 +58,7 @@ struct Project {
   std::string fingerprint;  // of the spec and every recipe, in order
   std::string cxx_namespace = "lawgen_generated";  // the spec's [output] namespace
   std::vector<std::string> overrides;  // the command line's --set, canonical (Overrides::canonical)
+  std::vector<std::string> folds;      // the command line's --fold names, sorted
   std::vector<SourceFile> sources;
   ReadScope reads;
 

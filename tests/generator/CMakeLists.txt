@@ -192,6 +192,28 @@ target_link_libraries(two_generations PRIVATE lawgen_warnings)
 add_test(NAME TwoGenerations.LinkIntoOneProgram COMMAND two_generations)
 set_tests_properties(TwoGenerations.LinkIntoOneProgram PROPERTIES LABELS "quick;numeric" PASS_REGULAR_EXPRESSION "two generations linked: eps 0.1 and 0.3")
 
+# `lawgen generate --fold`: the PVTOL laws with flat_bs's gains and g folded into the code, in
+# namespace `folded`, against the shipped parametric flat_bs (folded/test_folded.cpp).
+set(folded_out ${CMAKE_CURRENT_BINARY_DIR}/folded_out)
+add_custom_command(
+  OUTPUT ${folded_out}/folded.stamp
+  BYPRODUCTS ${folded_out}/folded/pvtol/laws/flat_bs.hpp
+  COMMAND lawgen generate ${LAWGEN_EXAMPLES_DIR}/pvtol/pvtol.toml --out ${folded_out}/folded
+          --templates ${LAWGEN_TEMPLATES_DIR} --namespace folded --fold flat_bs.* --fold g
+  COMMAND ${CMAKE_COMMAND} -E touch ${folded_out}/folded.stamp
+  DEPENDS lawgen ${two_generations_inputs}
+  COMMENT "Generating the PVTOL laws with flat_bs's gains and g folded"
+  VERBATIM)
+add_custom_target(folded_generated DEPENDS ${folded_out}/folded.stamp)
+add_executable(folded_tests folded/test_folded.cpp)
+add_dependencies(folded_tests folded_generated)
+target_include_directories(folded_tests PRIVATE ${folded_out} ${LAWGEN_GENERATED_DIR})
+target_compile_definitions(folded_tests PRIVATE
+  LAWGEN_SHIPPED_FLAT_BS="${LAWGEN_GENERATED_DIR}/pvtol/laws/flat_bs.hpp"
+  LAWGEN_FOLDED_FLAT_BS="${folded_out}/folded/pvtol/laws/flat_bs.hpp")
+target_link_libraries(folded_tests PRIVATE GTest::gtest_main lawgen_warnings)
+lawgen_discover_tests(folded_tests LABELS "numeric;quick;cli")
+
 # The C99 generation (lawgen generate --lang c99). The PVTOL set is checked in (generated/c99):
 # bit for bit what the C++ templates compute, in double and float (test_c99_matches_cxx.cpp); its
 # headers, and those of every other example generated afresh, compiled as C99 by GCC and clang

@@ -61,7 +61,7 @@ endif()
 # grids, metrics, the report's sections, and the real laws' behaviour), and its command line.
 if(TARGET lawrun)
   add_executable(lawrun_tests test_lawrun_scenario.cpp test_lawrun_metrics.cpp test_lawrun_laws.cpp
-    test_lawrun_perturbations.cpp test_lawrun_region.cpp)
+    test_lawrun_perturbations.cpp test_lawrun_region.cpp test_param_constraints.cpp)
   target_link_libraries(lawrun_tests PRIVATE lawrun_lib GTest::gtest_main lawgen_warnings)
   target_compile_definitions(lawrun_tests PRIVATE LAWRUN_SCENARIOS="${LAWGEN_EXAMPLES_DIR}/pvtol/scenarios.toml")
   # The real laws' closed loops (test_lawrun_laws.cpp) are long numeric sweeps: release only.

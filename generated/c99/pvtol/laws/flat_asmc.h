@@ -52,11 +52,12 @@ extern "C" {
 #define LAWGEN_GENERATED_C_API static inline
 #endif
 /* What a parameter's value must be, as its spec or recipe declares it (positive = true,
-   nonzero = true). */
+   nonzero = true), or as the generation fixed it (lawgen generate --fold). */
 enum lawgen_generated_param_constraint {
   LAWGEN_GENERATED_PARAM_NONE,      /* any finite value */
   LAWGEN_GENERATED_PARAM_POSITIVE,  /* > 0 (masses, gains) */
-  LAWGEN_GENERATED_PARAM_NONZERO    /* != 0 (a divisor) */
+  LAWGEN_GENERATED_PARAM_NONZERO,   /* != 0 (a divisor) */
+  LAWGEN_GENERATED_PARAM_FIXED      /* its default: folded into the code, the entry is not read */
 };
 #endif
 

@@ -41,12 +41,15 @@ namespace lawgen_generated {
 #ifndef LAWGEN_GENERATED_PARAM_CONSTRAINT
 #define LAWGEN_GENERATED_PARAM_CONSTRAINT
 // What a parameter's value must be, as its spec or recipe declares it (positive = true,
-// nonzero = true); a simulator refuses other values. Every generated header that needs the type
-// defines it, once per translation unit, so that each stays self-contained.
+// nonzero = true), or as the generation fixed it (lawgen generate --fold); a simulator refuses
+// other values. Every generated header that needs the type defines it, once per translation
+// unit, so that each stays self-contained.
 enum class ParamConstraint : unsigned char {
   kNone,      // any finite value
   kPositive,  // > 0 (masses, gains)
   kNonzero,   // != 0 (a divisor)
+  kFixed,     // its default: folded into the code (params[i] is not read), so another value would
+              // be ignored
 };
 #endif
 
