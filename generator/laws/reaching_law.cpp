@@ -20,6 +20,15 @@ std::string reaching_kind_name(ReachingKind kind) {
   return "";
 }
 
+std::vector<std::string> reaching_gain_names(ReachingKind kind) {
+  switch (kind) {
+    case ReachingKind::SignLinear: return {"k", "q"};
+    case ReachingKind::BoundaryLayer: return {"k", "q", "phi"};
+    case ReachingKind::SuperTwisting: return {"k1", "k2"};
+  }
+  return {};
+}
+
 namespace {
 
 bool positive(const ex& g, const GiNaC::exmap& values) {
@@ -38,13 +47,15 @@ ReachingLaw make_reaching_law(ReachingKind kind, const ex& s, const std::vector<
   ReachingLaw r;
   r.kind = kind;
   r.s = s;
-  auto need = [&](size_t n) {
-    if (gains.size() != n)
-      throw std::invalid_argument(reaching_kind_name(kind) + " reaching law needs " + std::to_string(n) + " gains");
-  };
+  const std::vector<std::string> names = reaching_gain_names(kind);
+  if (gains.size() != names.size()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("the " + reaching_kind_name(kind) + " reaching law needs " + std::to_string(names.size()) +
+                                " gains (" + list + "), got " + std::to_string(gains.size()));
+  }
   switch (kind) {
     case ReachingKind::SignLinear: {
-      need(2);
       const ex k = gains[0], q = gains[1];
       r.target = -k * sign(s) - q * s;
       // s s' must reduce to -k|s| - q s^2.
@@ -56,7 +67,6 @@ ReachingLaw make_reaching_law(ReachingKind kind, const ex& s, const std::vector<
       break;
     }
     case ReachingKind::BoundaryLayer: {
-      need(3);
       const ex k = gains[0], q = gains[1], phi = gains[2];
       r.target = -k * sat(s / phi) - q * s;
       r.condition_holds = positive(k, values) && nonnegative(q, values) && positive(phi, values);
@@ -64,7 +74,6 @@ ReachingLaw make_reaching_law(ReachingKind kind, const ex& s, const std::vector<
       break;
     }
     case ReachingKind::SuperTwisting: {
-      need(2);
       if (twisting_state.is_zero() || !GiNaC::is_a<GiNaC::symbol>(twisting_state))
         throw std::invalid_argument("super-twisting needs a symbol for its integral state");
       const ex k1 = gains[0], k2 = gains[1];

@@ -34,11 +34,15 @@ struct ReachingLaw {
   bool condition_holds = false;          // at the given gain values
 };
 
-// `gains` are k, q for SignLinear; k, q, phi for BoundaryLayer; k1, k2 for SuperTwisting.
+// `gains` in the order of reaching_gain_names(kind): k, q for SignLinear; k, q, phi for
+// BoundaryLayer; k1, k2 for SuperTwisting.
 // `values` maps gain symbols to numbers for the sign conditions (the defaults).
 ReachingLaw make_reaching_law(ReachingKind kind, const GiNaC::ex& s, const std::vector<GiNaC::ex>& gains,
                               const GiNaC::exmap& values, const GiNaC::ex& twisting_state = GiNaC::ex());
 
 std::string reaching_kind_name(ReachingKind kind);
+
+// The names of the law's gains, in the order make_reaching_law takes them.
+std::vector<std::string> reaching_gain_names(ReachingKind kind);
 
 }  // namespace lawgen

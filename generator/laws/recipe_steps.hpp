@@ -8,8 +8,11 @@
 //   realize         equations = ["x2' = y1", ...], unknowns, virtual, on_failure = "report"|"assume"
 //                                                                           -> <name>.solution.<w>, .residual.<i>,
 //                                                                              .achieved.<i>, .input.<plant input>
-//   surface         chain, lambda                                            -> <name>.s, .s_dot
-//   sliding_mode    chain, lambda, input, reaching = "sign"|"boundary_layer"|"super_twisting", gains
+//   surface         chain, one of lambda | poles = [n-1] | coefficients = [a0..a_{n-2}]
+//                                                                           -> <name>.s, .s_dot
+//   sliding_mode    chain, lambda | poles | coefficients, input,
+//                   reaching = "sign"|"boundary_layer"|"super_twisting",
+//                   gains = [...] or { k = , q = } (names: reaching_gain_names)
 //                                                                           -> also .target, .solution, .reaching
 //   backstepping    chain, input, gains                                      -> <name>.alpha<k>, .e<k>_dot(_open),
 //                                                                              .V<k>_dot(_open), .u

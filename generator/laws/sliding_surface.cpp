@@ -16,8 +16,24 @@ std::vector<ex> hurwitz_surface_coefficients(size_t n, const ex& lambda) {
   return c;
 }
 
-SlidingSurface hurwitz_surface(const WorkingSystem& w, const std::vector<ex>& chain, const ex& lambda) {
+std::vector<ex> coefficients_of_poles(const std::vector<ex>& poles) {
+  std::vector<ex> c{1};
+  // Multiplying by (r + p) shifts every coefficient up one degree and adds p times it.
+  for (const ex& p : poles) {
+    std::vector<ex> next(c.size() + 1, 0);
+    for (size_t k = 0; k < c.size(); ++k) {
+      next[k] += p * c[k];
+      next[k + 1] += c[k];
+    }
+    c = std::move(next);
+  }
+  return c;
+}
+
+SlidingSurface sliding_surface(const WorkingSystem& w, const std::vector<ex>& chain, const std::vector<ex>& coefficients) {
   if (chain.empty()) throw std::invalid_argument("a sliding surface needs at least one state");
+  if (coefficients.size() != chain.size() || !coefficients.back().is_equal(1))
+    throw std::invalid_argument("a sliding surface needs one coefficient per chain state, the last 1");
   for (size_t k = 0; k + 1 < chain.size(); ++k) {
     const int i = w.index_of(chain[k]);
     if (i < 0) throw std::invalid_argument("'" + GiNaC::ex_to<GiNaC::symbol>(chain[k]).get_name() + "' is not a state");
@@ -29,8 +45,7 @@ SlidingSurface hurwitz_surface(const WorkingSystem& w, const std::vector<ex>& ch
     throw std::invalid_argument("'" + GiNaC::ex_to<GiNaC::symbol>(chain.back()).get_name() + "' is not a state");
   SlidingSurface s;
   s.chain = chain;
-  s.lambda = lambda;
-  s.coefficients = hurwitz_surface_coefficients(chain.size(), lambda);
+  s.coefficients = coefficients;
   s.s = 0;
   for (size_t k = 0; k < chain.size(); ++k) s.s += s.coefficients[k] * chain[k];
   s.s_dot = w.derivative(s.s);

@@ -59,19 +59,18 @@ ex state_named(StepContext& c, const std::string& name, const Location& where) {
   return s;
 }
 
-std::vector<ex> gain_list(StepContext& c, TomlTable& t, const std::string& key) {
+ex constant_expression(StepContext& c, const SourcedText& text, const std::string& what) {
+  const ex value = step_expression(c, text);
+  // A gain or a pole is a constant of the law: a state or input in it breaks the designs' identities.
+  for (const auto& [name, sym] : symbols_in(value))
+    if (!c.d.param_values.count(sym))
+      throw SpecError(text.where, what + " '" + text.text + "' must depend on parameters only ('" + name + "' is not a parameter)");
+  return value;
+}
+
+std::vector<ex> constant_list(StepContext& c, TomlTable& t, const std::string& key, const std::string& what) {
   std::vector<ex> out;
-  size_t i = 0;
-  for (const auto& g : t.strings(key)) {
-    Location w = t.where(key);
-    w.key += "[" + std::to_string(i++) + "]";
-    const ex gain = step_expression(c, {g, w});
-    // A gain is a constant of the law: a state or input in it breaks the designs' identities.
-    for (const auto& [name, sym] : symbols_in(gain))
-      if (!c.d.param_values.count(sym))
-        throw SpecError(w, "gain '" + g + "' must depend on parameters only ('" + name + "' is not a parameter)");
-    out.push_back(gain);
-  }
+  for (const auto& g : t.expressions(key)) out.push_back(constant_expression(c, g, what));
   return out;
 }
 

@@ -23,7 +23,10 @@ GiNaC::ex symbol_named(StepContext& c, const std::string& name, const Location& 
 GiNaC::ex declare_or_reuse(StepContext& c, const std::string& name, const Location& where);
 std::vector<GiNaC::ex> symbols_list(StepContext& c, TomlTable& t, const std::string& key, bool declare);
 GiNaC::ex state_named(StepContext& c, const std::string& name, const Location& where);
-std::vector<GiNaC::ex> gain_list(StepContext& c, TomlTable& t, const std::string& key);
+// An expression in the parameters only (`what`: "gain", "pole"): a SpecError at its location otherwise.
+GiNaC::ex constant_expression(StepContext& c, const SourcedText& text, const std::string& what);
+// An array of them (strings or numbers).
+std::vector<GiNaC::ex> constant_list(StepContext& c, TomlTable& t, const std::string& key, const std::string& what);
 void record_rhs(StepContext& c, const std::string& step, StepRecord& r);
 void require_closed_loop(StepContext& c, TomlTable& t);
 void export_name(StepContext& c, const std::string& name, const GiNaC::ex& value, const Location& where);

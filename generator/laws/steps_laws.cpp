@@ -119,12 +119,36 @@ void realize_step(StepContext& c, TomlTable& t, StepRecord& r) {
 
 // --- sliding surfaces --------------------------------------------------------------------------
 
+// The surface's characteristic polynomial from exactly one of lambda, poles and coefficients
+// (laws/sliding_surface.hpp), as its coefficients on the chain of `n` states.
+std::vector<ex> surface_coefficients(StepContext& c, TomlTable& t, size_t n) {
+  std::vector<std::string> given;
+  for (const char* key : {"lambda", "poles", "coefficients"})
+    if (t.has(key)) given.push_back(key);
+  if (given.size() != 1) {
+    const Location w = given.empty() ? t.where("lambda") : t.where(given[1]);
+    throw SpecError(w, given.empty() ? "the surface needs one of lambda, poles or coefficients"
+                                     : "give one of lambda, poles and coefficients, not both " + given[0] + " and " + given[1]);
+  }
+  for (const char* key : {"lambda", "poles", "coefficients"}) t.accept(key);
+  if (given[0] == "lambda") return hurwitz_surface_coefficients(n, constant_expression(c, t.expression("lambda"), "lambda"));
+  const std::string what = given[0] == "poles" ? "pole" : "coefficient";
+  std::vector<ex> entries = constant_list(c, t, given[0], what);
+  if (entries.size() + 1 != n)
+    throw SpecError(t.where(given[0]), "needs " + std::to_string(n - 1) + " " + what + (n == 2 ? "" : "s") + " on a chain of " +
+                                           std::to_string(n) + " states, got " + std::to_string(entries.size()));
+  if (given[0] == "poles") return coefficients_of_poles(entries);
+  entries.push_back(1);
+  return entries;
+}
+
 SlidingSurface surface_of(StepContext& c, TomlTable& t) {
   std::vector<ex> chain;
   for (const auto& n : t.strings("chain")) chain.push_back(state_named(c, n, t.where("chain")));
-  const ex lambda = step_expression(c, t.text("lambda"));
+  if (chain.empty()) throw SpecError(t.where("chain"), "a sliding surface needs at least one state");
+  const std::vector<ex> coefficients = surface_coefficients(c, t, chain.size());
   try {
-    return hurwitz_surface(c.d.ws, chain, lambda);
+    return sliding_surface(c.d.ws, chain, coefficients);
   } catch (const std::invalid_argument& e) {
     throw SpecError(t.where("chain"), e.what());
   }
@@ -138,9 +162,12 @@ void surface(StepContext& c, TomlTable& t, StepRecord& r) {
   export_name(c, r.name, s.s, t.where());
   r.math.push_back(r.name + " = " + tex(c, s.s));
   r.math.push_back(dot(r.name) + " = " + tex(c, s.s_dot));
-  r.notes.push_back("Hurwitz surface (lambda + d/dt)^" + std::to_string(s.chain.size() - 1) +
-                    " on an integrator chain whose links were checked by differentiation; on " + r.name +
-                    " = 0 every root of the chain is at -lambda.");
+  const std::string order = std::to_string(s.chain.size() - 1);
+  const std::string checked = " on an integrator chain whose links were checked by differentiation; on " + r.name + " = 0 ";
+  r.notes.push_back(t.has("lambda") ? "Hurwitz surface (lambda + d/dt)^" + order + checked + "every root of the chain is at -lambda."
+                    : t.has("poles") ? "Surface of order " + order + " by its poles" + checked + "the chain's roots are the poles, negated."
+                                     : "Surface of order " + order + " by its coefficients" + checked +
+                                           "the chain's roots are those of its characteristic polynomial.");
 }
 
 ReachingKind reaching_kind(TomlTable& t) {
@@ -151,11 +178,31 @@ ReachingKind reaching_kind(TomlTable& t) {
   throw SpecError(t.where("reaching"), "unknown reaching law '" + k + "' (known: sign, boundary_layer, super_twisting)");
 }
 
+// `gains` in make_reaching_law's order: positional (["k", "q"]) or named ({ k = "k", q = "q" }).
+std::vector<ex> reaching_gains(StepContext& c, TomlTable& t, ReachingKind kind) {
+  if (!t.table_node_is_table("gains")) return constant_list(c, t, "gains", "gain");
+  const std::vector<std::string> names = reaching_gain_names(kind);
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  const std::string law = "the " + reaching_kind_name(kind) + " reaching law";
+  TomlTable named = t.table("gains");
+  for (const auto& key : named.keys_in_file_order())
+    if (std::find(names.begin(), names.end(), key) == names.end())
+      throw SpecError(named.where(key), "unknown gain '" + key + "' of " + law + " (its gains: " + list + ")");
+  std::vector<ex> gains;
+  for (const auto& n : names) {
+    if (!named.has(n)) throw SpecError(named.where(n), "missing gain '" + n + "' of " + law + " (its gains: " + list + ")");
+    gains.push_back(constant_expression(c, named.expression(n), "gain"));
+  }
+  named.finish();
+  return gains;
+}
+
 void sliding_mode(StepContext& c, TomlTable& t, StepRecord& r) {
   const SlidingSurface s = surface_of(c, t);
   const ex input = symbol_named(c, t.string("input"), t.where("input"));
   const ReachingKind kind = reaching_kind(t);
-  const std::vector<ex> gains = gain_list(c, t, "gains");
+  const std::vector<ex> gains = reaching_gains(c, t, kind);
   ex twisting;
   if (kind == ReachingKind::SuperTwisting) twisting = declare_or_reuse(c, t.string("twisting_state"), t.where("twisting_state"));
   else t.accept("twisting_state");
@@ -223,7 +270,7 @@ void backstepping(StepContext& c, TomlTable& t, StepRecord& r) {
   } catch (const std::invalid_argument& e) {
     throw SpecError(t.where("chain"), e.what());
   }
-  const std::vector<ex> gains = gain_list(c, t, "gains");
+  const std::vector<ex> gains = constant_list(c, t, "gains", "gain");
   if (gains.size() != chain.order())
     throw SpecError(t.where("gains"), "needs " + std::to_string(chain.order()) + " gains, got " + std::to_string(gains.size()));
   const BacksteppingDesign d = backstep(chain, gains);

@@ -10,6 +10,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "model/plant.hpp"
+
 namespace lawgen {
 
 namespace {
@@ -32,6 +34,15 @@ std::string type_name(const toml::node& n) {
     case toml::node_type::boolean: return "a boolean";
     default: return "a date or time";
   }
+}
+
+// The text of an expression node (a string, an integer or a finite float) at `w`.
+std::string expression_text(const toml::node& n, const Location& w) {
+  if (n.is_string()) return std::string(*n.value<std::string>());
+  if (n.is_integer()) return std::to_string(*n.value<int64_t>());
+  if (!n.is_floating_point()) throw SpecError(w, "expected an expression (a string or a number), found " + type_name(n));
+  if (!std::isfinite(*n.value<double>())) throw SpecError(w, "must be a finite number (NaN and infinity are not allowed)");
+  return format_number(*n.value<double>());
 }
 
 }  // namespace
@@ -171,6 +182,23 @@ std::optional<std::string> TomlTable::optional_string(const std::string& key) {
 }
 
 SourcedText TomlTable::text(const std::string& key) { return SourcedText{string(key), where(key)}; }
+
+SourcedText TomlTable::expression(const std::string& key) {
+  const toml::node& n = require(key);
+  return SourcedText{expression_text(n, where(key)), where(key)};
+}
+
+std::vector<SourcedText> TomlTable::expressions(const std::string& key) {
+  const toml::node& n = require(key);
+  const toml::array* a = n.as_array();
+  if (!a) fail(key, "expected an array of expressions, found " + type_name(n));
+  std::vector<SourcedText> out;
+  for (const auto& e : *a) {
+    const Location w = location_of(e, file_, path(key) + "[" + std::to_string(out.size()) + "]");
+    out.push_back({expression_text(e, w), w});
+  }
+  return out;
+}
 
 double TomlTable::number(const std::string& key) {
   const toml::node& n = require(key);

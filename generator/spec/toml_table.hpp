@@ -47,6 +47,11 @@ class TomlTable {
   std::string string(const std::string& key);
   std::optional<std::string> optional_string(const std::string& key);
   SourcedText text(const std::string& key);  // a string with its location
+  // An expression: a string, or a number written back as its shortest round-trip decimal (which
+  // the expression reader takes exactly, as if it had been quoted).
+  SourcedText expression(const std::string& key);
+  // An array of expressions, each located at its own element, key `key[i]`.
+  std::vector<SourcedText> expressions(const std::string& key);
   double number(const std::string& key);     // finite integer or float
   std::optional<double> optional_number(const std::string& key);
   long integer(const std::string& key);
