@@ -31,6 +31,13 @@ add_dependencies(generator_tests lawgen)
 lawgen_discover_tests(generator_tests FILTER "-*Slow.*" LABELS symbolic)
 lawgen_discover_tests(generator_tests FILTER "*Slow.*" LABELS symbolic slow)
 
+# Sliding surfaces by lambda, poles or coefficients and reaching gains by position or name, on the
+# small laws of surfaces/chain4.toml (a few seconds, sanitizers included).
+add_executable(surface_tests test_surfaces.cpp)
+target_link_libraries(surface_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
+target_compile_definitions(surface_tests PRIVATE LAWGEN_SURFACES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/surfaces")
+lawgen_discover_tests(surface_tests LABELS symbolic quick)
+
 # Per generated project (its folder and its spec): every generated function against GiNaC, and
 # the headers compiling stand-alone under the strictest warnings, for float and double. The
 # comparison is a numeric sweep over a whole derivation, release only (label slow); under the

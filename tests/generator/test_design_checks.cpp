@@ -83,7 +83,7 @@ TEST_P(SurfaceOrder, SurfaceOnAChainAndTheSignReachingCondition) {
   for (size_t i = 0; i + 1 < n; ++i) w.rhs.push_back(z[i + 1]);
   w.rhs.push_back(u);
   w.inputs = {u};
-  const SlidingSurface s = hurwitz_surface(w, z, lambda);
+  const SlidingSurface s = sliding_surface(w, z, hurwitz_surface_coefficients(n, lambda));
   // s' = sum c_k z_{k+1}' contains u with coefficient 1 (the last coefficient).
   EXPECT_TRUE(check_identity(s.s_dot.diff(u), 1).holds);
   const ReachingLaw r = make_reaching_law(ReachingKind::SignLinear, s.s, {k, q}, {{k, 2}, {q, 1}});
@@ -100,7 +100,7 @@ TEST(SlidingSurface, RejectsAStateThatIsNoChain) {
   WorkingSystem w;
   w.states = {z1, z2};
   w.rhs = {2 * z2, u};  // z1' = 2 z2, not z2
-  EXPECT_THROW(hurwitz_surface(w, {z1, z2}, 1), std::invalid_argument);
+  EXPECT_THROW(sliding_surface(w, {z1, z2}, hurwitz_surface_coefficients(2, 1)), std::invalid_argument);
 }
 
 TEST(ReachingLaw, SuperTwistingNeedsPositiveGains) {
