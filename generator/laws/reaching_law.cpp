@@ -29,6 +29,12 @@ std::vector<std::string> reaching_gain_names(ReachingKind kind) {
   return {};
 }
 
+std::string reaching_gain_list(ReachingKind kind) {
+  std::string list;
+  for (const auto& n : reaching_gain_names(kind)) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
 namespace {
 
 bool positive(const ex& g, const GiNaC::exmap& values) {
@@ -47,13 +53,10 @@ ReachingLaw make_reaching_law(ReachingKind kind, const ex& s, const std::vector<
   ReachingLaw r;
   r.kind = kind;
   r.s = s;
-  const std::vector<std::string> names = reaching_gain_names(kind);
-  if (gains.size() != names.size()) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("the " + reaching_kind_name(kind) + " reaching law needs " + std::to_string(names.size()) +
-                                " gains (" + list + "), got " + std::to_string(gains.size()));
-  }
+  const size_t n = reaching_gain_names(kind).size();
+  if (gains.size() != n)
+    throw std::invalid_argument("the " + reaching_kind_name(kind) + " reaching law needs " + std::to_string(n) + " gains (" +
+                                reaching_gain_list(kind) + "), got " + std::to_string(gains.size()));
   switch (kind) {
     case ReachingKind::SignLinear: {
       const ex k = gains[0], q = gains[1];

@@ -42,7 +42,8 @@ ReachingLaw make_reaching_law(ReachingKind kind, const GiNaC::ex& s, const std::
 
 std::string reaching_kind_name(ReachingKind kind);
 
-// The names of the law's gains, in the order make_reaching_law takes them.
+// The names of the law's gains, in the order make_reaching_law takes them, and as text ("k, q").
 std::vector<std::string> reaching_gain_names(ReachingKind kind);
+std::string reaching_gain_list(ReachingKind kind);
 
 }  // namespace lawgen

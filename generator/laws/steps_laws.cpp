@@ -182,19 +182,16 @@ ReachingKind reaching_kind(TomlTable& t) {
 std::vector<ex> reaching_gains(StepContext& c, TomlTable& t, ReachingKind kind) {
   if (!t.table_node_is_table("gains")) return constant_list(c, t, "gains", "gain");
   const std::vector<std::string> names = reaching_gain_names(kind);
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  const std::string law = "the " + reaching_kind_name(kind) + " reaching law";
+  const std::string law = "the " + reaching_kind_name(kind) + " reaching law (its gains: " + reaching_gain_list(kind) + ")";
   TomlTable named = t.table("gains");
   for (const auto& key : named.keys_in_file_order())
     if (std::find(names.begin(), names.end(), key) == names.end())
-      throw SpecError(named.where(key), "unknown gain '" + key + "' of " + law + " (its gains: " + list + ")");
+      throw SpecError(named.where(key), "unknown gain '" + key + "' of " + law);
   std::vector<ex> gains;
   for (const auto& n : names) {
-    if (!named.has(n)) throw SpecError(named.where(n), "missing gain '" + n + "' of " + law + " (its gains: " + list + ")");
+    if (!named.has(n)) throw SpecError(named.where(n), "missing gain '" + n + "' of " + law);
     gains.push_back(constant_expression(c, named.expression(n), "gain"));
   }
-  named.finish();
   return gains;
 }
 
