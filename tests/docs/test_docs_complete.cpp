@@ -1,0 +1,161 @@
+// The reference pages in docs/ against what the code accepts: every key that lawgen's TOML readers
+// or lawrun's scenario reader can read appears in backticks on docs/spec.md or docs/scenario.md,
+// and every option the shipped lawgen, lawsim and lawrun list in --help appears in backticks on
+// docs/cli.md. A key or an option added without documentation fails here.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "subprocess.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Every `code span` of a Markdown page (fenced blocks are not spans and are skipped).
+std::set<std::string> code_spans(const std::string& page) {
+  std::set<std::string> spans;
+  std::istringstream lines(page);
+  bool fenced = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("```", 0) == 0 || line.find("  ```") != std::string::npos) {
+      fenced = !fenced;
+      continue;
+    }
+    if (fenced) continue;
+    for (size_t open = line.find('`'); open != std::string::npos;) {
+      const size_t close = line.find('`', open + 1);
+      if (close == std::string::npos) break;
+      spans.insert(line.substr(open + 1, close - open - 1));
+      open = line.find('`', close + 1);
+    }
+  }
+  return spans;
+}
+
+// A key is documented by a span that is the key itself or its table header: `key`, `[key]`,
+// `[[key]]`, `[parent.key]`.
+bool documents_key(const std::set<std::string>& spans, const std::string& key) {
+  for (const auto& s : spans) {
+    if (s == key || s == "[" + key + "]" || s == "[[" + key + "]]") return true;
+    const std::string tail = "." + key + "]";
+    if (s.size() > tail.size() + 1 && s.front() == '[' && s.compare(s.size() - tail.size(), tail.size(), tail) == 0)
+      return true;
+  }
+  return false;
+}
+
+// The keys a reader asks for, from the literal first arguments of its accessors and of the
+// helpers that take a key (`patterns`: regexes whose group 1 is the key), in every .cpp of
+// `folder`, with where each was found.
+std::map<std::string, std::string> keys_read(const fs::path& folder, const std::vector<std::regex>& patterns) {
+  std::map<std::string, std::string> keys;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    if (entry.path().extension() != ".cpp") continue;
+    const std::string text = slurp(entry.path());
+    for (const auto& pattern : patterns)
+      for (std::sregex_iterator m(text.begin(), text.end(), pattern), end; m != end; ++m)
+        keys.emplace((*m)[1].str(), fs::relative(entry.path(), LAWGEN_SOURCE_DIR).string());
+  }
+  return keys;
+}
+
+const char* const kKey = R"re("([A-Za-z_][A-Za-z0-9_]*)")re";
+
+std::regex accessor_call(const std::string& methods) {
+  return std::regex(R"re((?:\.|->)(?:)re" + methods + R"re()\()re" + kKey);
+}
+
+std::regex helper_call(const std::string& call) { return std::regex(call + kKey); }
+
+void expect_documented(const std::map<std::string, std::string>& keys, const fs::path& page) {
+  const auto spans = code_spans(slurp(page));
+  for (const auto& [key, file] : keys)
+    EXPECT_TRUE(documents_key(spans, key)) << "key '" << key << "' (read in " << file << ") is not in " << page.filename()
+                                           << " as `" << key << "`";
+}
+
+TEST(DocsComplete, EveryGeneratorKeyIsInSpecMd) {
+  const std::vector<std::regex> patterns{
+      // TomlTable's accessors (generator/spec/toml_table.hpp) that take a key.
+      accessor_call("string|optional_string|text|number|optional_number|integer|boolean|strings|numbers|"
+                    "string_lists|number_lists|table|optional_table|tables|accept|has"),
+      // Helpers that read a key they are given (step_support.cpp, document_claims.cpp,
+      // thesis_comparison.cpp, steps_lqr.cpp).
+      helper_call(R"re(symbols_list\(c, t, )re"), helper_call(R"re(gain_list\(c, t, )re"),
+      helper_call(R"re(parsed_list\(c, )re"), helper_call(R"re(read_map\()re"), helper_call(R"re(\bread\()re"),
+      helper_call(R"re(weight\(t, )re")};
+  auto keys = keys_read(fs::path(LAWGEN_SOURCE_DIR) / "generator", patterns);
+  ASSERT_GT(keys.size(), 100u) << "the patterns no longer find the readers' keys";
+  // Keys read through a variable, which no pattern sees:
+  keys.emplace("q_matrix", "steps_lqr.cpp: weight() reads key + \"_matrix\"");
+  keys.emplace("r_matrix", "steps_lqr.cpp: weight() reads key + \"_matrix\"");
+  keys.emplace("published", "thesis_comparison.cpp: a claim's printed text under [source]");
+  keys.emplace("acceleration", "document_claims.cpp: check_text's text(check == ... ? ... : \"acceleration\")");
+  expect_documented(keys, fs::path(LAWGEN_SOURCE_DIR) / "docs" / "spec.md");
+}
+
+TEST(DocsComplete, EveryScenarioKeyIsInScenarioMd) {
+  const std::vector<std::regex> patterns{
+      // lawrun::Table's accessors (runtime/lawrun/scenario/scenario_parse.hpp) that take a key.
+      accessor_call("string|optional_string|number|number_or|integer|integer_or|numbers|strings|table|"
+                    "optional_table|tables|has"),
+      // parse_run's positive(key, default), parse_roles' pair(key), parse_points(t, key, file).
+      helper_call(R"re(\bpositive\()re"), helper_call(R"re(\bpair\()re"), helper_call(R"re(parse_points\(\w+, )re")};
+  const auto keys = keys_read(fs::path(LAWGEN_SOURCE_DIR) / "runtime" / "lawrun" / "scenario", patterns);
+  ASSERT_GT(keys.size(), 40u) << "the patterns no longer find the scenario reader's keys";
+  expect_documented(keys, fs::path(LAWGEN_SOURCE_DIR) / "docs" / "scenario.md");
+}
+
+// The options an executable's --help lists: the words "--name" that begin an option line.
+std::set<std::string> options_listed(const std::vector<std::string>& command) {
+  const testproc::Result r = testproc::run(command);
+  EXPECT_EQ(r.exit_code, 0) << command.front() << " --help: " << r.err;
+  std::set<std::string> options;
+  const std::regex line(R"re(^ +(?:-[a-zA-Z],)?(--[a-z][a-z0-9-]*))re");
+  std::istringstream lines(r.out);
+  for (std::string l; std::getline(lines, l);)
+    if (std::smatch m; std::regex_search(l, m, line)) options.insert(m[1]);
+  return options;
+}
+
+// An option is documented by a span that begins with it: `--out`, `--out DIR`, `--set name=value`.
+bool documents_option(const std::set<std::string>& spans, const std::string& option) {
+  return std::any_of(spans.begin(), spans.end(), [&](const std::string& s) {
+    return s.rfind(option, 0) == 0 && (s.size() == option.size() || s[option.size()] == ' ' || s[option.size()] == '=');
+  });
+}
+
+TEST(DocsComplete, EveryOptionOfTheShippedToolsIsInCliMd) {
+  const auto spans = code_spans(slurp(fs::path(LAWGEN_SOURCE_DIR) / "docs" / "cli.md"));
+  const std::vector<std::vector<std::string>> helps{
+      {LAWGEN_EXE, "--help"},          {LAWGEN_EXE, "generate", "--help"}, {LAWGEN_EXE, "check", "--help"},
+      {LAWSIM_EXE, "--help"},          {LAWRUN_EXE, "--help"},             {LAWRUN_EXE, "merge", "--help"}};
+  size_t total = 0;
+  for (const auto& command : helps) {
+    const auto options = options_listed(command);
+    total += options.size();
+    for (const auto& option : options)
+      EXPECT_TRUE(documents_option(spans, option)) << "option " << option << " of '" << fs::path(command[0]).filename().string()
+                                                   << (command.size() > 2 ? " " + command[1] : "") << "' is not in cli.md";
+  }
+  EXPECT_GT(total, 40u) << "the --help pages no longer parse as option lists";
+}
+
+}  // namespace
