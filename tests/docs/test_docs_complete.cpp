@@ -3,6 +3,7 @@
 // and every option the shipped lawgen, lawsim and lawrun list in --help appears in backticks on
 // docs/cli.md. A key or an option added without documentation fails here.
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -61,28 +62,43 @@ bool documents_key(const std::set<std::string>& spans, const std::string& key) {
   return false;
 }
 
-// The keys a reader asks for, from the literal first arguments of its accessors and of the
-// helpers that take a key (`patterns`: regexes whose group 1 is the key), in every .cpp of
-// `folder`, with where each was found.
-std::map<std::string, std::string> keys_read(const fs::path& folder, const std::vector<std::regex>& patterns) {
+bool is_identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// The keys a reader asks for: the string literal right after each of `calls` (a method call
+// `.string(` or a helper's leading arguments `gain_list(c, t, `), in every .cpp of `folder`, with
+// the file each was found in. A plain search rather than std::regex: this runs in a few ms, also
+// under the sanitizers.
+std::map<std::string, std::string> keys_read(const fs::path& folder, const std::vector<std::string>& calls) {
   std::map<std::string, std::string> keys;
   for (const auto& entry : fs::recursive_directory_iterator(folder)) {
     if (entry.path().extension() != ".cpp") continue;
     const std::string text = slurp(entry.path());
-    for (const auto& pattern : patterns)
-      for (std::sregex_iterator m(text.begin(), text.end(), pattern), end; m != end; ++m)
-        keys.emplace((*m)[1].str(), fs::relative(entry.path(), LAWGEN_SOURCE_DIR).string());
+    for (const auto& call : calls) {
+      const std::string opening = call + "\"";
+      for (size_t at = text.find(opening); at != std::string::npos; at = text.find(opening, at + 1)) {
+        // `read(` must not be the tail of another name (`thread(`); `.x(` and `->x(` are whole.
+        if (is_identifier_char(call.front()) && at > 0 && (is_identifier_char(text[at - 1]) || text[at - 1] == ':'))
+          continue;
+        size_t end = at + opening.size();
+        while (end < text.size() && is_identifier_char(text[end])) ++end;
+        if (end == at + opening.size() || end >= text.size() || text[end] != '"') continue;  // not a plain key
+        keys.emplace(text.substr(at + opening.size(), end - at - opening.size()),
+                     fs::relative(entry.path(), LAWGEN_SOURCE_DIR).string());
+      }
+    }
   }
   return keys;
 }
 
-const char* const kKey = R"re("([A-Za-z_][A-Za-z0-9_]*)")re";
-
-std::regex accessor_call(const std::string& methods) {
-  return std::regex(R"re((?:\.|->)(?:)re" + methods + R"re()\()re" + kKey);
+// `.name(` and `->name(` for each accessor name.
+std::vector<std::string> accessor_calls(const std::vector<std::string>& names) {
+  std::vector<std::string> calls;
+  for (const auto& n : names) {
+    calls.push_back("." + n + "(");
+    calls.push_back("->" + n + "(");
+  }
+  return calls;
 }
-
-std::regex helper_call(const std::string& call) { return std::regex(call + kKey); }
 
 void expect_documented(const std::map<std::string, std::string>& keys, const fs::path& page) {
   const auto spans = code_spans(slurp(page));
@@ -92,33 +108,33 @@ void expect_documented(const std::map<std::string, std::string>& keys, const fs:
 }
 
 TEST(DocsComplete, EveryGeneratorKeyIsInSpecMd) {
-  const std::vector<std::regex> patterns{
-      // TomlTable's accessors (generator/spec/toml_table.hpp) that take a key.
-      accessor_call("string|optional_string|text|number|optional_number|integer|boolean|strings|numbers|"
-                    "string_lists|number_lists|table|optional_table|tables|accept|has"),
-      // Helpers that read a key they are given (step_support.cpp, document_claims.cpp,
-      // thesis_comparison.cpp, steps_lqr.cpp).
-      helper_call(R"re(symbols_list\(c, t, )re"), helper_call(R"re(gain_list\(c, t, )re"),
-      helper_call(R"re(parsed_list\(c, )re"), helper_call(R"re(read_map\()re"), helper_call(R"re(\bread\()re"),
-      helper_call(R"re(weight\(t, )re")};
-  auto keys = keys_read(fs::path(LAWGEN_SOURCE_DIR) / "generator", patterns);
+  // TomlTable's accessors that take a key (generator/spec/toml_table.hpp), and the helpers that
+  // read a key they are given (step_support.cpp, document_claims.cpp, thesis_comparison.cpp,
+  // steps_lqr.cpp).
+  std::vector<std::string> calls = accessor_calls({"string", "optional_string", "text", "number", "optional_number",
+                                                   "integer", "boolean", "strings", "numbers", "string_lists",
+                                                   "number_lists", "table", "optional_table", "tables", "accept", "has"});
+  for (const char* helper : {"symbols_list(c, t, ", "gain_list(c, t, ", "parsed_list(c, ", "read_map(", "read(", "weight(t, "})
+    calls.push_back(helper);
+  auto keys = keys_read(fs::path(LAWGEN_SOURCE_DIR) / "generator", calls);
   ASSERT_GT(keys.size(), 100u) << "the patterns no longer find the readers' keys";
   // Keys read through a variable, which no pattern sees:
   keys.emplace("q_matrix", "steps_lqr.cpp: weight() reads key + \"_matrix\"");
   keys.emplace("r_matrix", "steps_lqr.cpp: weight() reads key + \"_matrix\"");
   keys.emplace("published", "thesis_comparison.cpp: a claim's printed text under [source]");
+  keys.emplace("expression", "document_claims.cpp: check_text's text(check == ... ? \"expression\" : ...)");
   keys.emplace("acceleration", "document_claims.cpp: check_text's text(check == ... ? ... : \"acceleration\")");
   expect_documented(keys, fs::path(LAWGEN_SOURCE_DIR) / "docs" / "spec.md");
 }
 
 TEST(DocsComplete, EveryScenarioKeyIsInScenarioMd) {
-  const std::vector<std::regex> patterns{
-      // lawrun::Table's accessors (runtime/lawrun/scenario/scenario_parse.hpp) that take a key.
-      accessor_call("string|optional_string|number|number_or|integer|integer_or|numbers|strings|table|"
-                    "optional_table|tables|has"),
-      // parse_run's positive(key, default), parse_roles' pair(key), parse_points(t, key, file).
-      helper_call(R"re(\bpositive\()re"), helper_call(R"re(\bpair\()re"), helper_call(R"re(parse_points\(\w+, )re")};
-  const auto keys = keys_read(fs::path(LAWGEN_SOURCE_DIR) / "runtime" / "lawrun" / "scenario", patterns);
+  // lawrun::Table's accessors that take a key (runtime/lawrun/scenario/scenario_parse.hpp), and
+  // parse_run's positive(key, default), parse_roles' pair(key), parse_points(table, key, file).
+  std::vector<std::string> calls = accessor_calls({"string", "optional_string", "number", "number_or", "integer",
+                                                   "integer_or", "numbers", "strings", "table", "optional_table",
+                                                   "tables", "has"});
+  for (const char* helper : {"positive(", "pair(", "parse_points(t, ", "parse_points(*plots, "}) calls.push_back(helper);
+  const auto keys = keys_read(fs::path(LAWGEN_SOURCE_DIR) / "runtime" / "lawrun" / "scenario", calls);
   ASSERT_GT(keys.size(), 40u) << "the patterns no longer find the scenario reader's keys";
   expect_documented(keys, fs::path(LAWGEN_SOURCE_DIR) / "docs" / "scenario.md");
 }
