@@ -316,7 +316,16 @@ fs::path default_cache_dir() {
 
 const char* build_compiler() { return LAWGEN_JIT_BUILD_CXX; }
 
+fs::path LoadedRegistry::derivation_report() const { return entry / kGeneratedFolder / "report" / "derivation.json"; }
+
+std::string LoadedRegistry::describe(const fs::path& spec) const {
+  return fmt::format("{} {} ({} laws, {:.1f} s): {}", compiled ? "compiled" : "cached", spec.string(), laws.size(),
+                     seconds, entry.string());
+}
+
 LoadedRegistry load_spec(const LoadOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const fs::path spec = fs::absolute(options.spec);
   fs::path lawgen = options.lawgen;
   if (lawgen.empty()) {
@@ -343,6 +352,7 @@ LoadedRegistry load_spec(const LoadOptions& options) {
   struct stat info {};
   if (::lstat(loaded.entry.c_str(), &info) == 0) {
     open_plugin(loaded.entry, key, loaded);
+    loaded.seconds = elapsed();
     return loaded;
   }
   compile(cxx, plugin_source, generated, key, scratch.path() / kPluginFile, scratch.path());
@@ -357,6 +367,7 @@ LoadedRegistry load_spec(const LoadOptions& options) {
   } else if (errno != EEXIST && errno != ENOTEMPTY) {
     fail("--cache-dir: cannot create '{}': {}", loaded.entry.string(), std::strerror(errno));
   }
+  loaded.seconds = elapsed();
   return loaded;
 }
 

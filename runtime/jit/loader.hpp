@@ -58,6 +58,13 @@ struct LoadedRegistry {
   std::vector<const LAWGEN_JIT_NAMESPACE::DesignMapInfo*> design_maps;
   std::filesystem::path entry;  // the cache entry: generated/ (lawgen's output, report/ too) and registry.so
   bool compiled = false;        // false: the entry was in the cache
+  double seconds = 0.0;         // what generating, compiling (unless cached) and loading took
+
+  // lawgen's derivation report of the spec, in the entry (generated/report/derivation.json).
+  std::filesystem::path derivation_report() const;
+  // What a tool says of the load once its input is found good: "compiled SPEC (3 laws, 2.1 s):
+  // ENTRY", or "cached ...".
+  std::string describe(const std::filesystem::path& spec) const;
 };
 
 // $XDG_CACHE_HOME/lawgen when XDG_CACHE_HOME is an absolute path, else $HOME/.cache/lawgen.

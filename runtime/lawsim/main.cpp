@@ -163,16 +163,13 @@ LawList load_spec_laws(const CommandLine& cl, const char* argv0, std::string& no
   options.lawgen = cl.lawgen;
   options.resources = lawgen_jit::find_jit_resources(lawsim::executable_path(argv0), LAWGEN_JIT_LAWGEN_FROM_BUILD,
                                                      LAWGEN_JIT_SOURCE_FROM_BUILD);
-  const auto start = std::chrono::steady_clock::now();
   lawgen_jit::LoadedRegistry loaded;
   try {
     loaded = lawgen_jit::load_spec(options);
   } catch (const lawgen_jit::JitError& e) {
     throw UsageError(e.what());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  note = fmt::format("lawsim: {} {} ({} laws, {:.1f} s): {}\n", loaded.compiled ? "compiled" : "cached", cl.spec,
-                     loaded.laws.size(), seconds, loaded.entry.string());
+  note = fmt::format("lawsim: {}\n", loaded.describe(cl.spec));
   return loaded.laws;
 }
 
