@@ -88,6 +88,7 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
 
   add_executable(lawrun lawrun/main.cpp)
   target_link_libraries(lawrun PRIVATE lawrun_lib CLI11::CLI11 lawgen_warnings)
+  lawgen_jit_tool(lawrun)  # a scenario file's `spec`
   lawgen_path_from_executable(templates_from_build lawrun ${LAWGEN_TEMPLATES_DIR})
   lawgen_path_from_executable(generated_from_build lawrun ${LAWGEN_GENERATED_DIR})
   target_compile_definitions(lawrun PRIVATE LAWGEN_TEMPLATES_FROM_BUILD="${templates_from_build}"

@@ -27,6 +27,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "jit/loader.hpp"
 #include "lawrun/scenario/limits.hpp"
 #include "lawrun/output/output_folder.hpp"
 #include "lawrun/plots/plots.hpp"
@@ -46,6 +47,7 @@ struct Options {
   std::string scenarios;
   std::string out;
   std::string derivation;  // empty: none given and none found next to lawrun
+  bool derivation_given = false;  // --derivation given: quoted even for the laws of a `spec`
   std::string templates;  // empty: none given and none found next to lawrun
   std::string gnuplot = "gnuplot";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -55,6 +57,9 @@ struct Options {
   std::vector<std::string> shards;   // merge: the shard output folders
   lawsim::ResourceSearch templates_search;   // where the default --templates was looked for
   lawsim::ResourceSearch derivation_search;  // and the default --derivation
+  std::string cache_dir;  // for a scenario file's `spec`: the JIT loader's --cache-dir and --lawgen
+  std::string lawgen;     // (empty: its defaults)
+  lawgen_jit::JitResources jit;
 };
 
 constexpr const char* kTemplate = "figures.gp.mustache";
@@ -92,6 +97,24 @@ std::vector<std::string> law_names(const lawrun::Registry& registry) {
   return names;
 }
 
+// The loader of a scenario file's `spec` (jit/loader.hpp, as lawsim --spec).
+lawrun::SpecLoader spec_loader(const Options& opt) {
+  return [&opt](const std::string& path) {
+    lawgen_jit::LoadedRegistry loaded;
+    try {
+      loaded = lawgen_jit::load_spec({path, opt.cache_dir, opt.lawgen, opt.jit});
+    } catch (const lawgen_jit::JitError& e) {
+      // The loader speaks of lawsim's --spec; here the key `spec` is named before its message.
+      constexpr std::string_view kSpecPrefix = "--spec: ";
+      const std::string message = e.what();
+      throw lawrun::InputError(message.rfind(kSpecPrefix, 0) == 0 ? message.substr(kSpecPrefix.size()) : message);
+    }
+    return lawrun::LoadedSpec{{loaded.plants, loaded.laws, loaded.design_maps},
+                              loaded.derivation_report().string(),
+                              fmt::format("lawrun: note: {}", loaded.describe(path))};
+  };
+}
+
 // Everything a job needs, checked before anything is written: the scenario file, the derivation
 // report it quotes (read only when it names designs), the plot templates, the plan.
 struct Job {
@@ -104,18 +127,25 @@ struct Job {
   std::vector<lawrun::RegionJob> region_jobs;
 };
 
-// Parses `source` (whose derivation text is read from --derivation here when the file names
-// designs and the source has none), reads the templates when `plots`, and plans the runs.
-Job make_job(lawrun::ShardSource source, const Options& opt, const lawrun::Registry& registry, bool plots) {
+// Parses `source` against the built-in registry (and the laws of its `spec`), whose derivation
+// text is read here when the file names designs and the source has none: from --derivation, or
+// for a file with a `spec` and no --derivation the report lawgen wrote for the spec. Reads the
+// templates when `plots`, and plans the runs.
+Job make_job(lawrun::ShardSource source, const Options& opt, bool plots) {
   Job job;
-  job.file = lawrun::parse_scenario_text(source.scenario_text, source.scenario_path, registry);
+  job.file = lawrun::parse_scenario_text(source.scenario_text, source.scenario_path, compiled_registry(),
+                                         spec_loader(opt));
+  const lawrun::Registry& registry = job.file.registry;
+  source.laws = law_names(registry);
   if (job.file.names_designs()) {
     if (!source.derivation_text) {
-      if (opt.derivation.empty())
+      const bool from_spec = job.file.spec_laws && !opt.derivation_given;
+      const std::string path = from_spec ? job.file.spec_laws->derivation_report : opt.derivation;
+      if (path.empty())
         throw lawrun::InputError(fmt::format("--derivation: none given, and the default derivation report is {}",
                                              opt.derivation_search.describe()));
-      source.derivation_path = opt.derivation;
-      source.derivation_text = lawrun::read_input_file(opt.derivation, "the derivation report");
+      source.derivation_path = path;
+      source.derivation_text = lawrun::read_input_file(path, "the derivation report");
     }
     job.derivation = lawrun::DerivationSummary::parse(*source.derivation_text, *source.derivation_path);
   } else {
@@ -153,13 +183,15 @@ Job make_job(lawrun::ShardSource source, const Options& opt, const lawrun::Regis
                  region.name, one_line(name));
     }
   }
+  if (job.file.spec_laws) fmt::print(stderr, "{}\n", one_line(job.file.spec_laws->note));
   job.source = std::move(source);
   return job;
 }
 
-lawrun::ShardSource source_of(const Options& opt, const lawrun::Registry& registry) {
-  return {LAWGEN_VERSION, law_names(registry), opt.scenarios,
-          lawrun::read_input_file(opt.scenarios, "the scenario file"), std::nullopt, std::nullopt};
+// The scenario file as read; make_job() adds the names of the laws it is resolved against.
+lawrun::ShardSource source_of(const Options& opt) {
+  return {LAWGEN_VERSION, {}, opt.scenarios, lawrun::read_input_file(opt.scenarios, "the scenario file"),
+          std::nullopt, std::nullopt};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -220,9 +252,9 @@ int run(const Options& opt) {
   const fs::path out = lawrun::OutputFolder::check(opt.out);
   const std::optional<lawrun::ShardSpec> shard =
       opt.shard.empty() ? std::nullopt : std::optional<lawrun::ShardSpec>(lawrun::parse_shard_spec(opt.shard));
-  const lawrun::Registry registry = compiled_registry();
   // A shard draws no plots: the merge does.
-  const Job job = make_job(source_of(opt, registry), opt, registry, !opt.no_plots && !shard);
+  const Job job = make_job(source_of(opt), opt, !opt.no_plots && !shard);
+  const lawrun::Registry& registry = job.file.registry;
   const std::size_t total_starts = lawrun::region_start_count(job.region_jobs);
 
   // Everything is checked; from here on output is written, into the staging folder.
@@ -283,7 +315,6 @@ int run(const Options& opt) {
 // lawrun merge OUT SHARD...: the shards' results into the output one unsharded run writes.
 int merge(const Options& opt) {
   const fs::path out = lawrun::OutputFolder::check(opt.out);
-  const lawrun::Registry registry = compiled_registry();
   std::vector<lawrun::ShardData> shards;
   for (const auto& folder : opt.shards) {
     // OUT replaces its folder whole: it must not be a shard it reads.
@@ -293,8 +324,10 @@ int merge(const Options& opt) {
     }
     shards.push_back(lawrun::read_shard_file(folder));
   }
-  lawrun::check_shard_set(shards, LAWGEN_VERSION, law_names(registry));
-  const Job job = make_job(shards.front().source, opt, registry, !opt.no_plots);
+  // The first shard's file gives the laws (its `spec` loaded again) that every shard must have run.
+  const Job job = make_job(shards.front().source, opt, !opt.no_plots);
+  const lawrun::Registry& registry = job.file.registry;
+  lawrun::check_shard_set(shards, LAWGEN_VERSION, job.source.laws);
   const lawrun::MergedResults merged = lawrun::merge_results(shards, job.runs, job.region_jobs);
 
   const auto start = std::chrono::steady_clock::now();
@@ -325,11 +358,20 @@ A run's verdict (converged, converged after a full roll, bounded without converg
 diverged, integrator stalled) is a result, not an error.
 
 Reads: the scenario file, --derivation (only when a scenario names a thesis `design`) and the
-templates in --templates, nothing else; each must be a regular file of at most {} bytes. A
-scenario file names no other file, so lawrun runs from any folder: the defaults of --templates and --derivation (the report of the laws lawrun was
-built with) are found relative to the lawrun executable, in <bin>/../share/lawgen/templates/plots
-and <bin>/../share/lawgen/report/derivation.json (installed), else in the source tree the build
-tree was made from.
+templates in --templates, nothing else but a `spec` (below); each must be a regular file of at
+most {} bytes. A scenario file names no other file than its `spec`, which is relative to the
+scenario file's folder, so lawrun runs from any folder: the defaults of --templates and
+--derivation (the report of the laws lawrun was built with) are found relative to the lawrun
+executable, in <bin>/../share/lawgen/templates/plots and <bin>/../share/lawgen/report/derivation.json
+(installed), else in the source tree the build tree was made from.
+Laws from a spec: a scenario file's top-level `spec = "plant.toml"` adds that lawgen spec's plants
+and laws to the ones lawrun was built with, as `lawsim --spec` does: lawrun runs lawgen on it,
+compiles the generated laws into a shared object with the C++ compiler ($CXX, else the one lawrun
+was built with, else c++ from $PATH), caches it in --cache-dir (default $XDG_CACHE_HOME/lawgen,
+else ~/.cache/lawgen; a folder or entry not yours or writable by others is refused) and loads it.
+A spec's plant replaces a built-in plant of the same name, with the built-in laws on it. Without
+--derivation, the designs of such a file are quoted from the derivation report lawgen wrote for
+the spec. A missing or bad spec, or no compiler, is bad input. `lawrun merge` loads it again.
 Shards: `lawrun FILE --shard K/N --out DIR` runs the simulations i (scenario runs first, then
 region starts) with i mod N = K - 1 and writes their trajectories and results to DIR (no report);
 `lawrun merge OUT DIR...` checks that the N shard outputs are one split of one scenario file by
@@ -361,6 +403,8 @@ int main(int argc, char** argv) {
   opt.derivation_search = lawsim::find_resource(lawsim::executable_path(argv[0]), "report/derivation.json",
                                                 LAWGEN_GENERATED_FROM_BUILD "/report/derivation.json", "");
   opt.derivation = opt.derivation_search.found.string();
+  opt.jit = lawgen_jit::find_jit_resources(lawsim::executable_path(argv[0]), LAWGEN_JIT_LAWGEN_FROM_BUILD,
+                                           LAWGEN_JIT_SOURCE_FROM_BUILD);
   // `lawrun merge ...` is the merge's command line; anything else is a run's (a scenario file
   // called "merge" is ./merge).
   const bool merging = argc > 1 && std::string(argv[1]) == "merge";
@@ -371,6 +415,7 @@ int main(int argc, char** argv) {
                merging ? "lawrun merge" : "lawrun");
   app.set_version_flag("--version", LAWGEN_VERSION);
   app.footer(help_footer());
+  CLI::Option* derivation = nullptr;
   if (merging) {
     app.add_option("out", opt.out, "Output folder (created, or replaced whole)")->required()->type_name("OUT");
     app.add_option("shards", opt.shards, "The shard output folders, every K of one K/N once")
@@ -381,9 +426,9 @@ int main(int argc, char** argv) {
     app.add_option("--out", opt.out, "Output folder (created, or replaced whole); with --shard, the shard output")
         ->required()
         ->type_name("DIR");
-    app.add_option("--derivation", opt.derivation,
-                   "lawgen's derivation report as data (derivation.json), quoted per design; read only when a "
-                   "scenario names a design")
+    derivation = app.add_option("--derivation", opt.derivation,
+                                "lawgen's derivation report as data (derivation.json), quoted per design; read only "
+                                "when a scenario names a design (default with a `spec`: the spec's)")
         ->type_name("FILE")
         ->default_str(opt.derivation_search.describe());
     app.add_option("--shard", opt.shard,
@@ -398,6 +443,10 @@ int main(int argc, char** argv) {
   app.add_option("--templates", opt.templates, "Folder of the gnuplot templates")
       ->type_name("DIR")
       ->default_str(opt.templates_search.describe());
+  app.add_option("--cache-dir", opt.cache_dir, "Where a scenario file's `spec` is cached compiled (see Laws from a spec)")
+      ->type_name("DIR");
+  app.add_option("--lawgen", opt.lawgen, "The lawgen a scenario file's `spec` is generated with (default: the one beside lawrun)")
+      ->type_name("FILE");
   app.add_option("--gnuplot", opt.gnuplot, "The gnuplot executable")->type_name("PATH")->capture_default_str();
   app.add_flag("--no-plots", opt.no_plots, "Write no plots (and do not need gnuplot)");
   app.add_flag("--quiet", opt.quiet, "No progress on stderr (errors and notes only)");
@@ -409,6 +458,7 @@ int main(int argc, char** argv) {
     print_error(fmt::format("{} (see {} --help)", e.what(), app.get_name()));
     return kExitBadInput;
   }
+  opt.derivation_given = derivation != nullptr && derivation->count() > 0;
   try {
     return merging ? merge(opt) : run(opt);
   } catch (const lawrun::InputError& e) {

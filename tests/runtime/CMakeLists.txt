@@ -96,4 +96,18 @@ if(TARGET lawrun)
     LAWRUN_DERIVATION="${LAWGEN_GENERATED_DIR}/report/derivation.json")
   add_dependencies(lawrun_safety_tests lawrun)
   lawgen_discover_tests(lawrun_safety_tests LABELS cli security)
+
+  # A scenario file's `spec` (runtime/jit, as lawsim --spec): the shipped lawrun and lawsim on a
+  # copy of the quadrotor's spec. The run compiles it (codegen: the release pass only, as lawsim's
+  # --spec tests); the refusals compile nothing and run under the sanitizers too.
+  add_executable(lawrun_spec_tests test_lawrun_spec.cpp)
+  target_link_libraries(lawrun_spec_tests PRIVATE GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(lawrun_spec_tests PRIVATE
+    LAWRUN_EXE="$<TARGET_FILE:lawrun>"
+    LAWSIM_EXE="$<TARGET_FILE:lawsim>"
+    LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
+    LAWRUN_SPEC_CACHE="${CMAKE_CURRENT_BINARY_DIR}/lawsim-spec-cache")  # shared with lawsim_spec_tests
+  add_dependencies(lawrun_spec_tests lawrun lawsim lawgen)
+  lawgen_discover_tests(lawrun_spec_tests FILTER "-LawrunSpec.AScenarioFileNamingASpec*" LABELS cli security)
+  lawgen_discover_tests(lawrun_spec_tests FILTER "LawrunSpec.AScenarioFileNamingASpec*" LABELS cli codegen)
 endif()

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
@@ -180,6 +181,72 @@ TEST(LawrunScenario, TheShippedScenarioFileParsesAndPlans) {
   EXPECT_FALSE(file.robustness->scenarios.empty());
   ASSERT_FALSE(file.regions.empty());
   EXPECT_FALSE(lawrun::plan_regions(file, registry()).empty());
+}
+
+// `spec`: the caller's loader gets the path resolved against the scenario file's folder, and the
+// file's names resolve against what it loaded, a spec's plant shadowing the built-in one of its name
+// (with the built-in laws on it and the design maps that touch it). Here the "spec" is a copy of the
+// built-in pvtol and one of its laws, told apart by address.
+TEST(LawrunScenario, ASpecsPlantsAndLawsShadowTheBuiltInOnesOfTheirNames) {
+  namespace gen = lawgen_generated;
+  static const gen::PlantInfo spec_pvtol = gen::k_pvtol_plant;
+  static gen::LawInfo spec_law = gen::k_pvtol_flat_bs_law;
+  spec_law.plant = &spec_pvtol;
+  const lawrun::Registry spec{{&spec_pvtol}, {&spec_law}, {}};
+
+  const lawrun::Registry both = lawrun::with_spec(registry(), spec);
+  EXPECT_EQ(both.find_plant("pvtol"), &spec_pvtol);
+  EXPECT_EQ(both.find_plant("chain6"), &gen::k_chain6_plant);
+  EXPECT_EQ(both.find_law("pvtol.flat_bs"), &spec_law);
+  EXPECT_EQ(both.find_law("pvtol.flat_smc"), nullptr) << "a built-in law on a shadowed plant";
+  EXPECT_EQ(both.find_law("chain6.bs"), &gen::k_chain6_bs_law);
+  EXPECT_TRUE(both.design_maps.empty()) << "every built-in design map has the built-in pvtol as its true plant";
+
+  const std::string text = R"(spec = "plant/pvtol.toml"
+[plants.pvtol]
+horizontal = ["x", "vx"]
+vertical = ["y", "vy"]
+roll = ["theta", "omega"]
+
+[[scenario]]
+name = "mine"
+title = "my pvtol"
+ic_coordinates = "pvtol"
+ic = [0.5, 0.0, -0.3, 0.0, 0.1, 0.0]
+laws = ["pvtol.flat_bs"]
+)";
+  std::vector<std::string> asked;
+  const lawrun::SpecLoader loader = [&](const std::string& path) {
+    asked.push_back(path);
+    return lawrun::LoadedSpec{spec, "entry/derivation.json", "loaded"};
+  };
+  const ScenarioFile file = lawrun::parse_scenario_text(text, "scenarios/test.toml", registry(), loader);
+  EXPECT_EQ(asked, std::vector<std::string>{"scenarios/plant/pvtol.toml"});
+  EXPECT_EQ(file.spec, "scenarios/plant/pvtol.toml");
+  ASSERT_EQ(file.scenarios.size(), 1u);
+  EXPECT_EQ(file.scenarios[0].ic_plant, &spec_pvtol);
+  EXPECT_EQ(file.scenarios[0].laws, std::vector<const gen::LawInfo*>{&spec_law});
+  EXPECT_EQ(file.registry.find_plant("pvtol"), &spec_pvtol);
+  EXPECT_EQ(lawrun::plan_runs(file, file.registry).size(), 1u);
+
+  std::string absolute = text;
+  absolute.replace(absolute.find("plant/pvtol.toml"), 16, "/abs/pvtol.toml");
+  lawrun::parse_scenario_text(absolute, "scenarios/test.toml", registry(), loader);
+  EXPECT_EQ(asked.back(), "/abs/pvtol.toml");
+
+  const lawrun::SpecLoader failing = [](const std::string&) -> lawrun::LoadedSpec {
+    throw lawrun::InputError("the loader's problem");
+  };
+  const auto error = [&](const lawrun::SpecLoader& load) {
+    try {
+      lawrun::parse_scenario_text(text, "test.toml", registry(), load);
+    } catch (const lawrun::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(failing), "test.toml:1:8: key 'spec': the loader's problem");
+  EXPECT_EQ(error({}), "test.toml:1:8: key 'spec': this program cannot load specs (lawrun can)");
 }
 
 }  // namespace

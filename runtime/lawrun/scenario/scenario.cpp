@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <iterator>
 #include <set>
 
@@ -18,6 +19,8 @@
 #include "output/csv.hpp"
 
 namespace lawrun {
+
+namespace fs = std::filesystem;
 
 std::string read_input_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; regular files ignore it.
@@ -78,6 +81,17 @@ const gen::LawInfo* Registry::find_law(std::string_view name) const {
 bool Registry::is_design_model(const gen::PlantInfo& plant) const {
   return std::any_of(design_maps.begin(), design_maps.end(),
                      [&](const gen::DesignMapInfo* map) { return map->law->plant == &plant; });
+}
+
+Registry with_spec(const Registry& built_in, const Registry& spec) {
+  const auto kept = [&](const gen::PlantInfo* plant) { return spec.find_plant(plant->name) == nullptr; };
+  Registry both = spec;
+  std::copy_if(built_in.plants.begin(), built_in.plants.end(), std::back_inserter(both.plants), kept);
+  std::copy_if(built_in.laws.begin(), built_in.laws.end(), std::back_inserter(both.laws),
+               [&](const gen::LawInfo* law) { return kept(law->plant); });
+  std::copy_if(built_in.design_maps.begin(), built_in.design_maps.end(), std::back_inserter(both.design_maps),
+               [&](const gen::DesignMapInfo* map) { return kept(map->law->plant) && kept(map->true_plant); });
+  return both;
 }
 
 std::string MethodSpec::label() const {
@@ -270,10 +284,15 @@ std::vector<LawScale> parse_law_scale(Table& t, const Scenario& s) {
 
 class Parser {
  public:
-  Parser(const std::string& path, const Registry& registry) : registry_(registry) { file_.path = path; }
+  Parser(const std::string& path, const Registry& registry, const SpecLoader& load_spec)
+      : registry_(registry), load_spec_(load_spec) {
+    file_.path = path;
+  }
 
   ScenarioFile parse(const toml::table& root) {
     Table top(root, file_.path, "");
+    // First: every name below is resolved against the spec's laws too.
+    if (top.has("spec")) parse_spec(top);
     if (auto run = top.optional_table("run")) file_.run = parse_run(*run);
     if (auto sweep = top.optional_table("sweep")) parse_sweep(*sweep);
     Table plants = top.table("plants");
@@ -293,10 +312,26 @@ class Parser {
     parse_plots(top);
     if (auto robustness = top.optional_table("robustness")) parse_robustness(*robustness);
     top.finish();
+    file_.registry = registry_;
     return std::move(file_);
   }
 
  private:
+  // Key `spec`: a path relative to the scenario file's folder, like any key that names a file.
+  void parse_spec(Table& top) {
+    const fs::path written = top.string("spec");
+    if (written.empty()) top.fail("spec", "expected the path of a lawgen spec");
+    if (!load_spec_) top.fail("spec", "this program cannot load specs (lawrun can)");
+    const std::string path = (written.is_absolute() ? written : fs::path(file_.path).parent_path() / written).string();
+    try {
+      file_.spec_laws = load_spec_(path);
+    } catch (const InputError& e) {
+      top.fail("spec", e.what());
+    }
+    file_.spec = path;
+    registry_ = with_spec(registry_, file_.spec_laws->registry);
+  }
+
   void parse_sweep(Table& t) {
     std::size_t points = 1;
     for (const auto& name : t.keys()) {
@@ -435,24 +470,26 @@ class Parser {
     file_.scenarios.push_back(std::move(s));
   }
 
-  const Registry& registry_;
+  Registry registry_;  // the caller's, with the spec's once `spec` is read
+  const SpecLoader& load_spec_;
   ScenarioFile file_;
 };
 
 }  // namespace
 
-ScenarioFile parse_scenario_text(std::string_view text, const std::string& path, const Registry& registry) {
+ScenarioFile parse_scenario_text(std::string_view text, const std::string& path, const Registry& registry,
+                                 const SpecLoader& load_spec) {
   toml::table root;
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(fmt::format("{}:{}:{}: {}", path, e.source().begin.line, e.source().begin.column, e.description()));
   }
-  return Parser(path, registry).parse(root);
+  return Parser(path, registry, load_spec).parse(root);
 }
 
-ScenarioFile parse_scenario_file(const std::string& path, const Registry& registry) {
-  return parse_scenario_text(read_input_file(path, "the scenario file"), path, registry);
+ScenarioFile parse_scenario_file(const std::string& path, const Registry& registry, const SpecLoader& load_spec) {
+  return parse_scenario_text(read_input_file(path, "the scenario file"), path, registry, load_spec);
 }
 
 }  // namespace lawrun

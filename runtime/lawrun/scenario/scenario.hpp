@@ -3,13 +3,15 @@
 // bias); which grids of initial states estimate a region of attraction; what the robustness
 // section of the report compares (examples/pvtol/scenarios.toml documents the format).
 //
-// Parsing checks everything against the generated registry before anything runs: unknown keys,
-// unknown laws or plants, initial conditions of the wrong length, non-finite numbers, parameters
-// no law has. Every problem is a ScenarioError naming the file, the line and the dotted key, so
-// that a bad file is rejected with one clear message and no output.
+// Parsing checks everything against the generated registry (with the laws of the spec the file
+// may name, loaded first) before anything runs: unknown keys, unknown laws or plants, initial
+// conditions of the wrong length, non-finite numbers, parameters no law has. Every problem is a
+// ScenarioError naming the file, the line and the dotted key, so that a bad file is rejected with
+// one clear message and no output.
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -49,6 +51,22 @@ struct Registry {
   // Whether some design map has `plant` as its design model (rather than as the true plant).
   bool is_design_model(const gen::PlantInfo& plant) const;
 };
+
+// The laws of the spec a scenario file names (key `spec`), loaded by the caller: lawrun's JIT
+// loader (runtime/jit/loader.hpp), which generates, compiles and loads them.
+struct LoadedSpec {
+  Registry registry;
+  std::string derivation_report;  // the derivation.json lawgen wrote for the spec
+  std::string note;               // what lawrun prints once the whole file is found good
+};
+// Loads the spec at `path` (already resolved against the scenario file's folder). Throws
+// InputError with the problem alone: the parser puts the file, line and key before it.
+using SpecLoader = std::function<LoadedSpec(const std::string& path)>;
+
+// The spec's registry with the built-in one: a spec's plant shadows the built-in plant of its
+// name, with the built-in laws on it and the design maps that touch it, so that a spec edited
+// from a shipped example runs instead of the compiled-in version.
+Registry with_spec(const Registry& built_in, const Registry& spec);
 
 // A generated list of names as strings (none when count is 0, where the list may be nullptr).
 std::vector<std::string> names_of(const char* const* names, int count);
@@ -187,6 +205,11 @@ struct RunSettings {
 
 struct ScenarioFile {
   std::string path;
+  // Key `spec`: the spec whose laws the file's names are resolved against, beside the built-in ones
+  // (path as resolved: relative to the file's folder), and what loading it gave.
+  std::optional<std::string> spec;
+  std::optional<LoadedSpec> spec_laws;
+  Registry registry;  // what the file's names were resolved against (and plan_runs must be given)
   RunSettings run;
   std::vector<SweepAxis> sweep;
   std::vector<SweepPoint> plot_points;
@@ -204,9 +227,11 @@ struct ScenarioFile {
   const PlantRoles& roles(const gen::PlantInfo& plant) const;
 };
 
-// Reads and checks a scenario file. Throws InputError.
-ScenarioFile parse_scenario_file(const std::string& path, const Registry& registry);
-// The same for text already read; `path` is used in messages.
-ScenarioFile parse_scenario_text(std::string_view text, const std::string& path, const Registry& registry);
+// Reads and checks a scenario file against `registry`, or with a `spec` key against what
+// `load_spec` loads with_spec() it (without a loader, a `spec` key is an error). Throws InputError.
+ScenarioFile parse_scenario_file(const std::string& path, const Registry& registry, const SpecLoader& load_spec = {});
+// The same for text already read; `path` is used in messages and to resolve `spec`.
+ScenarioFile parse_scenario_text(std::string_view text, const std::string& path, const Registry& registry,
+                                 const SpecLoader& load_spec = {});
 
 }  // namespace lawrun
