@@ -83,11 +83,11 @@ class LawrunSpec : public ::testing::Test {
 
   // lawrun on scenarios() into out(), from elsewhere(), with the build's compiler unless `environment`
   // sets CXX.
-  Result lawrun(std::vector<std::string> environment = {}) const {
+  Result lawrun(std::vector<std::string> environment = {}, const std::string& cache = LAWRUN_SPEC_CACHE) const {
     if (std::none_of(environment.begin(), environment.end(), [](const std::string& e) { return e.rfind("CXX", 0) == 0; }))
       environment.push_back("CXX");
     return testproc::run({LAWRUN_EXE, scenarios().string(), "--out", out().string(), "--no-plots", "--quiet",
-                          "--cache-dir", kCache},
+                          "--cache-dir", cache},
                          dir_, {elsewhere(), environment});
   }
 
@@ -152,6 +152,13 @@ TEST_F(LawrunSpec, ABadSpecIsTheScenarioFilesKeyProblem) {
   fs::copy_file(kExamples / "quadrotor" / "quadrotor.toml", spec(), fs::copy_options::overwrite_existing);
   expect_refused(lawrun({"CXX=" + (dir_ / "no-such-c++").string()}),
                  {scenarios().string() + ":2:8: key 'spec': ", "no-such-c++", "not an executable file"});
+
+  // docs/SECURITY.md's cache rules hold for lawrun as for lawsim: the loader is the same.
+  const fs::path open_cache = dir_ / "open-cache";
+  fs::create_directory(open_cache);
+  fs::permissions(open_cache, fs::perms::all);
+  expect_refused(lawrun({}, open_cache.string()),
+                 {scenarios().string() + ":2:8: key 'spec': ", "refusing the cache folder", "writable by others"});
 
   write_file(scenarios(), quadrotor_scenario("spec = 3"));
   expect_refused(lawrun(), {scenarios().string() + ":1:8: key 'spec': expected a string"});
