@@ -217,7 +217,9 @@ add_dependencies(folded_tests folded_generated)
 target_include_directories(folded_tests PRIVATE ${folded_out} ${LAWGEN_GENERATED_DIR})
 target_compile_definitions(folded_tests PRIVATE
   LAWGEN_SHIPPED_FLAT_BS="${LAWGEN_GENERATED_DIR}/pvtol/laws/flat_bs.hpp"
-  LAWGEN_FOLDED_FLAT_BS="${folded_out}/folded/pvtol/laws/flat_bs.hpp")
+  LAWGEN_FOLDED_FLAT_BS="${folded_out}/folded/pvtol/laws/flat_bs.hpp"
+  LAWGEN_README="${PROJECT_SOURCE_DIR}/README.md"
+  LAWGEN_EMBEDDING_DOC="${PROJECT_SOURCE_DIR}/docs/embedding.md")
 target_link_libraries(folded_tests PRIVATE GTest::gtest_main lawgen_warnings)
 lawgen_discover_tests(folded_tests LABELS "numeric;quick;cli")
 

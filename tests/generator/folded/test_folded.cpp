@@ -40,6 +40,23 @@ long eval_ops(const std::string& header) {
   return std::stol(m[1]);
 }
 
+// A text file with every run of blanks and line breaks as one space (prose wraps anywhere).
+std::string folded_text(const std::string& path) {
+  std::ifstream in(path);
+  std::string out;
+  bool blank = false;
+  for (char c; in.get(c);) {
+    if (c == ' ' || c == '\n' || c == '\t') {
+      blank = true;
+      continue;
+    }
+    if (blank && !out.empty()) out += ' ';
+    blank = false;
+    out += c;
+  }
+  return out;
+}
+
 TEST(Fold, FoldedLawEqualsTheParametricOneAtItsValuesAndReadsNoFoldedEntry) {
   double params[shipped::kNumParams];
   shipped::param_defaults(params);
@@ -96,6 +113,15 @@ TEST(Fold, FoldingTheGainsRemovesTheirArithmetic) {
   // The gain-only products (c1*c2, c3*(c1*c2 + 1), ...) are over a third of the parametric law
   // (117 ops, 67 folded, when this test was written).
   EXPECT_LE(fixed * 3, parametric * 2);
+
+  // The README and docs/embedding.md quote both counts.
+  const std::string readme = folded_text(LAWGEN_README), embedding = folded_text(LAWGEN_EMBEDDING_DOC);
+  const std::string claim = "whose `eval` has " + std::to_string(fixed) + " operations instead of " + std::to_string(parametric);
+  EXPECT_NE(readme.find(claim), std::string::npos) << "README.md does not say \"" << claim << "\"";
+  EXPECT_NE(embedding.find("Total ops: " + std::to_string(fixed)), std::string::npos) << "docs/embedding.md";
+  EXPECT_NE(embedding.find("(" + std::to_string(parametric) + " operations with every parameter at run time"),
+            std::string::npos)
+      << "docs/embedding.md";
 }
 
 }  // namespace
