@@ -1,4 +1,5 @@
-# lawgen_add_laws(<target> SPEC <file> [OUT <dir>] [NAMESPACE <ns>] [SET name=value ...])
+# lawgen_add_laws(<target> SPEC <file> [OUT <dir>] [NAMESPACE <ns>] [LANG cxx|c99] [LAWS <law> ...]
+#                 [SET name=value ...])
 #
 # Generates the laws of the lawgen spec <file> into <dir> (default
 # ${CMAKE_CURRENT_BINARY_DIR}/lawgen/<target>) and regenerates them at build time whenever the
@@ -7,6 +8,10 @@
 # lawgen::runtime. SET passes `--set name=value` to lawgen (a parameter's default). NAMESPACE
 # sets the generated code's outer namespace (and macro prefix), default the spec's [output]
 # namespace or lawgen_generated: give each generation its own to link several into one program.
+# LANG passes `--lang` (default: the spec's [output] lang, else cxx); a C99 generation
+# ("<plant>/laws/<law>.h") links the math library instead of lawgen::runtime, so that a C target
+# can use it. LAWS passes `--law` for each name (pvtol.flat_bs, or flat_bs when unambiguous):
+# only those laws and the plants they need are generated (for C++ with a registry of just those).
 #
 # The laws are generated once at configure time, so that the generated file names are known to
 # the build (they depend on the recipes); lawgen writes only files whose content changed, so a
@@ -19,11 +24,12 @@ if(POLICY CMP0116)
 endif()
 
 function(lawgen_add_laws target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SPEC;OUT;NAMESPACE" "SET")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SPEC;OUT;NAMESPACE;LANG" "SET;LAWS")
   if(arg_UNPARSED_ARGUMENTS OR arg_KEYWORDS_MISSING_VALUES)
     message(FATAL_ERROR "lawgen_add_laws(${target}): unexpected or empty arguments: "
                         "${arg_UNPARSED_ARGUMENTS} ${arg_KEYWORDS_MISSING_VALUES} "
-                        "(expected SPEC <file> [OUT <dir>] [NAMESPACE <ns>] [SET name=value ...])")
+                        "(expected SPEC <file> [OUT <dir>] [NAMESPACE <ns>] [LANG cxx|c99] [LAWS <law> ...] "
+                        "[SET name=value ...])")
   endif()
   if(NOT TARGET ${target})
     message(FATAL_ERROR "lawgen_add_laws(${target}): no such target; add it first")
@@ -40,6 +46,12 @@ function(lawgen_add_laws target)
   if(arg_NAMESPACE)
     list(APPEND lawgen_args --namespace "${arg_NAMESPACE}")
   endif()
+  if(arg_LANG)
+    list(APPEND lawgen_args --lang "${arg_LANG}")
+  endif()
+  foreach(law IN LISTS arg_LAWS)
+    list(APPEND lawgen_args --law "${law}")
+  endforeach()
   foreach(assignment IN LISTS arg_SET)
     list(APPEND lawgen_args --set "${assignment}")
   endforeach()
@@ -52,8 +64,12 @@ function(lawgen_add_laws target)
   endif()
   file(STRINGS "${out}/MANIFEST" manifest REGEX "^[^#]")
   set(outputs "${out}/MANIFEST")
+  set(generated_cxx FALSE)  # the spec's [output] lang may choose when LANG does not: C++ has .hpp headers
   foreach(file IN LISTS manifest)
     list(APPEND outputs "${out}/${file}")
+    if(file MATCHES "\\.hpp$")
+      set(generated_cxx TRUE)
+    endif()
   endforeach()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${out}/MANIFEST")
 
@@ -79,5 +95,9 @@ function(lawgen_add_laws target)
     set(scope PUBLIC)
   endif()
   target_include_directories(${target} ${scope} "${out}")
-  target_link_libraries(${target} ${scope} lawgen::runtime)
+  if(generated_cxx)
+    target_link_libraries(${target} ${scope} lawgen::runtime)
+  else()
+    target_link_libraries(${target} ${scope} m)  # the C99 headers call libm
+  endif()
 endfunction()

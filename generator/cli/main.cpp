@@ -1,7 +1,17 @@
 // lawgen: derive control laws from a plant spec and its recipes, check them, emit C++.
 //
-//   lawgen generate [SPEC] [--out DIR] [--lang cxx|c99] [--set name=value]... [--templates DIR] [--allow-read DIR]...
+//   lawgen generate [SPEC] [--out DIR] [--law NAME]... [--lang cxx|c99] [--check] [--set name=value]...
+//                   [--namespace NS] [--templates DIR] [--allow-read DIR]... [--depfile FILE]
 //   lawgen check    [SPEC] [--strict] [--json] [--set name=value]... [--allow-read DIR]...
+//
+// generate --law NAME (repeatable; pvtol.flat_bs, or flat_bs when only one plant has a law of that
+// name) writes those laws only: their headers, the headers of the plants they need (each law's
+// plant and the true plant it maps to) and, for C++, the law table and a registry of just those
+// laws; no derivation report. Every recipe is still derived: a law's name is known only once its
+// recipe has run, and a recipe may start from a model an earlier one declared. The MANIFEST's
+// first line names the laws; a generation replaces the folder's previous one as always, except
+// that --law refuses to remove the files of a generation made without --law (exit 2), so that
+// it never thins out a full generation such as generated/.
 //
 // Exit codes (kExitCodes below, printed by --help): 0 ok, 1 a derived law fails a check (check --strict:
 // or is not shown Hurwitz everywhere), 2 bad input (nothing derived or written), 3 the generator's own
@@ -80,7 +90,8 @@ struct Options {
   std::string depfile;         // generate: also write a Make-style depfile here
   std::string depfile_target;  // the file the depfile's rule is for; empty: OUT/MANIFEST
   std::string cxx_namespace;   // generate: overrides the spec's [output] namespace
-  std::string lang = "cxx";    // generate: the language of the generated code
+  std::string lang;            // generate: the language of the generated code; empty: the spec's, else cxx
+  std::vector<std::string> laws;  // generate --law: only these laws; empty: every law
   bool check_only = false;     // generate --check: write nothing, exit 1 if anything would change
   bool strict = false;         // check --strict: every derived law not shown Hurwitz fails
   bool json = false;           // check --json: derivation.json on stdout instead of the text
@@ -163,6 +174,13 @@ void open_depfile(std::optional<lawsim::AtomicFile>& file, const std::string& pa
   std::fputs(rule.c_str(), file->stream());
 }
 
+// "a, b, c"
+std::string join(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text;
+}
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   for (size_t start = 0; start < text.size();) {
@@ -240,6 +258,48 @@ int report_differences(const lawgen::emit::OutputSet& files, const Options& o, c
   return differences.empty() ? 0 : 1;
 }
 
+// The MANIFEST of a generation with --law begins with this, followed by the laws' names.
+constexpr const char* kLawSelectionLine = "# Laws (generate --law): ";
+
+// The qualified names --law selects, in the project's order: each NAME is a law's qualified name
+// (pvtol.flat_bs) or, when only one plant has a law of that name, its own (flat_bs).
+std::vector<std::string> resolve_laws(const lawgen::Project& project, const Options& o) {
+  const lawgen::Location where{"--law", "", 0, 0};
+  std::vector<std::string> chosen;
+  for (const auto& name : o.laws) {
+    std::vector<std::string> matches;
+    for (const auto& l : project.laws)
+      if (l.qualified_name() == name) matches = {name};
+    if (matches.empty())
+      for (const auto& l : project.laws)
+        if (l.name == name) matches.push_back(l.qualified_name());
+    if (matches.size() > 1)
+      throw lawgen::SpecError(where, "law '" + name + "' is ambiguous in " + o.spec + ": " + join(matches) +
+                                         "; name one with its plant");
+    if (matches.empty()) {
+      std::vector<std::string> all;
+      for (const auto& l : project.laws) all.push_back(l.qualified_name());
+      throw lawgen::SpecError(where, "no law '" + name + "' in " + o.spec + " (laws: " + join(all) + ")");
+    }
+    if (std::find(chosen.begin(), chosen.end(), matches.front()) == chosen.end()) chosen.push_back(matches.front());
+  }
+  std::vector<std::string> ordered;
+  for (const auto& l : project.laws)
+    if (std::find(chosen.begin(), chosen.end(), l.qualified_name()) != chosen.end()) ordered.push_back(l.qualified_name());
+  return ordered;
+}
+
+// With --law, the files of a generation made without it (its MANIFEST lacks kLawSelectionLine)
+// are never removed: such a folder is refused, by generate and by --check alike.
+void refuse_thinning_a_full_generation(const std::string& out, const std::string& old_manifest,
+                                       const std::vector<std::string>& removed) {
+  if (removed.empty() || old_manifest.rfind(kLawSelectionLine, 0) == 0) return;
+  throw lawgen::SpecError(lawgen::Location{"--out", "", 0, 0},
+                          "'" + out + "' holds a generation made without --law; writing only the laws named would remove " +
+                              std::to_string(removed.size()) + " of its files (" + removed.front() +
+                              (removed.size() > 1 ? ", ..." : "") + "): give --law another --out, or remove the folder");
+}
+
 int run_generate(const Options& o, const Resources& found) {
   if (const std::string problem = o.check_only ? "" : output_folder_problem(o.out); !problem.empty())
     throw lawgen::SpecError(lawgen::Location{"--out", "", 0, 0}, "'" + o.out + "' " + problem);
@@ -255,16 +315,24 @@ int run_generate(const Options& o, const Resources& found) {
     std::optional<lawsim::AtomicFile> probe;
     create_depfile(probe, o.depfile);
   }
-  const auto language = o.lang == "c99" ? lawgen::emit::Language::kC99 : lawgen::emit::Language::kCxx;
   auto project = load(o);
+  const std::string lang = !o.lang.empty() ? o.lang : !project->language.empty() ? project->language : "cxx";
+  const auto language = lang == "c99" ? lawgen::emit::Language::kC99 : lawgen::emit::Language::kCxx;
+  const std::vector<std::string> laws = resolve_laws(*project, o);
   // The C99 templates are in a subfolder of the templates, beside the shared banner.
   const lawgen::emit::TemplateSet templates(o.templates, language == lawgen::emit::Language::kC99
                                                              ? std::vector<std::string>{"c99"}
                                                              : std::vector<std::string>{});
-  const lawgen::emit::OutputSet files = lawgen::emit::generate_code(
+  lawgen::emit::OutputSet files = lawgen::emit::generate_code(
       *project, templates,
-      {LAWGEN_VERSION, o.cxx_namespace.empty() ? project->cxx_namespace : o.cxx_namespace, language});
-  const std::string header = "# Files written by lawgen " LAWGEN_VERSION " from " + project->label + "\n";
+      {LAWGEN_VERSION, o.cxx_namespace.empty() ? project->cxx_namespace : o.cxx_namespace, language, laws});
+  std::string header = "# Files written by lawgen " LAWGEN_VERSION " from " + project->label + "\n";
+  if (!laws.empty()) {
+    header = kLawSelectionLine + join(laws) + "\n" + header;
+    files.set_removal_check([&o](const std::string& old_manifest, const std::vector<std::string>& removed) {
+      refuse_thinning_a_full_generation(o.out, old_manifest, removed);
+    });
+  }
   if (o.check_only) return report_differences(files, o, header);
   std::optional<lawsim::AtomicFile> depfile;
   if (!o.depfile.empty())
@@ -272,7 +340,9 @@ int run_generate(const Options& o, const Resources& found) {
                  *project, templates);
   const int changed = files.write(o.out, header);
   if (depfile) depfile->commit();
-  std::cout << "lawgen: " << project->plants.size() << " plant(s), " << project->laws.size() << " law(s); "
+  const auto selected = lawgen::emit::select_laws(*project, laws);
+  std::cout << "lawgen: " << selected.plants.size() << " plant(s), " << selected.laws.size() << " law(s)"
+            << (laws.empty() ? "" : " of " + std::to_string(project->laws.size()) + " (--law)") << "; "
             << files.files().size() << " file(s) in " << o.out << ", " << changed << " changed\n";
   return 0;
 }
@@ -377,7 +447,13 @@ int main(int argc, char** argv) {
                   "table, registry and derivation report) or c99 (plain C headers with functions for double "
                   "and float, prefixed with the namespace and the plant or law)")
       ->check(CLI::IsMember({"cxx", "c99"}))
-      ->capture_default_str();
+      ->default_str("the spec's [output] lang, else cxx");
+  gen->add_option("--law", o.laws,
+                  "generate only this law (repeatable): its name as `lawgen check` lists it (pvtol.flat_bs), or "
+                  "without the plant (flat_bs) when that is unambiguous. --out then holds the laws named, the "
+                  "plants they need and, for cxx, the law table and a registry of just those laws (no report); "
+                  "the MANIFEST's first line names them. Every recipe is still derived. --law never removes the "
+                  "files of a generation made without it: such an --out is refused (exit 2)");
   CLI::App* check = app.add_subcommand("check", "derive and verify the laws of SPEC, print what was checked");
   CLI::Option* check_spec = add_common(check, o, found);
   check->add_flag("--strict", o.strict,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <stdexcept>
 
 #include "emit/c_printer.hpp"
 #include "emit/escape.hpp"
@@ -432,9 +433,11 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
   return t.render(o.language == Language::kCxx ? "law.hpp.mustache" : "c99/law.h.mustache", ctx);
 }
 
-std::string render_registry(const Project& project, const TemplateSet& t, const CodegenOptions& o) {
+std::string render_registry(const Project& project, const LawSelection& selected, const TemplateSet& t,
+                            const CodegenOptions& o) {
   mstch::array includes, plants, laws, maps;
-  for (const auto& p : project.plants) {
+  for (const Plant* plant : selected.plants) {
+    const Plant& p = *plant;
     includes.push_back(plant_header(p));
     plants.push_back(mstch::map{{"id", p.name},
                                 {"namespace", p.name},
@@ -444,7 +447,8 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
                                 {"has_angle_states", !p.angle_states().empty()},
                                 {"has_limits", !p.limits.empty()}});
   }
-  for (const auto& l : project.laws) {
+  for (const Law* law : selected.laws) {
+    const Law& l = *law;
     includes.push_back(law_header(l));
     laws.push_back(mstch::map{{"id", l.identifier()},
                               {"namespace", l.identifier()},
@@ -462,8 +466,8 @@ std::string render_registry(const Project& project, const TemplateSet& t, const 
                  {"laws", laws},
                  {"maps", maps},
                  {"num_maps", std::to_string(maps.size())},
-                 {"num_plants", std::to_string(project.plants.size())},
-                 {"num_laws", std::to_string(project.laws.size())}};
+                 {"num_plants", std::to_string(selected.plants.size())},
+                 {"num_laws", std::to_string(selected.laws.size())}};
   merge(ctx, banner(o, project, project.label, project.fingerprint));
   return t.render("registry.hpp.mustache", ctx);
 }
@@ -477,20 +481,39 @@ std::string law_header(const Law& l, Language language) {
   return l.plant->name + "/laws/" + l.name + (language == Language::kCxx ? ".hpp" : ".h");
 }
 
+LawSelection select_laws(const Project& project, const std::vector<std::string>& laws) {
+  LawSelection selected;
+  for (const auto& name : laws)
+    if (std::none_of(project.laws.begin(), project.laws.end(), [&](const Law& l) { return l.qualified_name() == name; }))
+      throw std::invalid_argument("no law '" + name + "' to select");
+  for (const auto& l : project.laws)
+    if (laws.empty() || std::find(laws.begin(), laws.end(), l.qualified_name()) != laws.end()) selected.laws.push_back(&l);
+  for (const auto& p : project.plants) {
+    const bool needed = laws.empty() || std::any_of(selected.laws.begin(), selected.laws.end(), [&](const Law* l) {
+                          return l->plant == &p || l->true_plant == &p;
+                        });
+    if (needed) selected.plants.push_back(&p);
+  }
+  return selected;
+}
+
 OutputSet generate_code(const Project& project, const TemplateSet& templates, const CodegenOptions& options) {
+  const LawSelection selected = select_laws(project, options.laws);
   OutputSet out;
   if (options.language == Language::kC99) {
     // The plants and laws only: the law table, the registry and the report are the C++ runtime's.
-    for (const auto& p : project.plants) out.add(plant_header(p, Language::kC99), render_plant(project, p, templates, options));
-    for (const auto& l : project.laws) out.add(law_header(l, Language::kC99), render_law(project, l, templates, options));
+    for (const Plant* p : selected.plants)
+      out.add(plant_header(*p, Language::kC99), render_plant(project, *p, templates, options));
+    for (const Law* l : selected.laws) out.add(law_header(*l, Language::kC99), render_law(project, *l, templates, options));
     return out;
   }
   mstch::map table_ctx;
   merge(table_ctx, banner(options, project, project.label, project.fingerprint));
   out.add("law_table.hpp", templates.render("law_table.hpp.mustache", table_ctx));
-  for (const auto& p : project.plants) out.add(plant_header(p), render_plant(project, p, templates, options));
-  for (const auto& l : project.laws) out.add(law_header(l), render_law(project, l, templates, options));
-  out.add("registry.hpp", render_registry(project, templates, options));
+  for (const Plant* p : selected.plants) out.add(plant_header(*p), render_plant(project, *p, templates, options));
+  for (const Law* l : selected.laws) out.add(law_header(*l), render_law(project, *l, templates, options));
+  out.add("registry.hpp", render_registry(project, selected, templates, options));
+  if (!options.laws.empty()) return out;
   out.add("report/derivation.md", report::derivation_report(project, templates, options.version));
   out.add("report/derivation.json", report::derivation_json(project, options.version));
   return out;

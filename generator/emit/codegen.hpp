@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "emit/output_set.hpp"
 #include "emit/templates.hpp"
@@ -23,7 +24,19 @@ struct CodegenOptions {
   std::string cxx_namespace = "lawgen_generated";
   // C99: every function and constant is prefixed with the namespace and the plant or law instead.
   Language language = Language::kCxx;
+  // The laws to generate, by qualified name (`lawgen generate --law`); empty: every law. A
+  // selection generates those laws, the plants they need and, for C++, the law table and a
+  // registry of just those, but no derivation report (it covers the whole spec).
+  std::vector<std::string> laws;
 };
+
+// The laws a generation holds and the plants they need (each law's plant and the true plant it
+// maps to), in the project's order. `laws` as CodegenOptions::laws: each must name a law.
+struct LawSelection {
+  std::vector<const Plant*> plants;
+  std::vector<const Law*> laws;
+};
+LawSelection select_laws(const Project& project, const std::vector<std::string>& laws);
 
 OutputSet generate_code(const Project& project, const TemplateSet& templates, const CodegenOptions& options);
 

@@ -261,6 +261,14 @@ std::string OutputSet::manifest_text(const std::string& manifest_header) const {
   return manifest;
 }
 
+void OutputSet::check_removals(const std::string& old_manifest, const std::set<std::string>& old_owned) const {
+  if (!removal_check_) return;
+  std::vector<std::string> removed;
+  for (const auto& path : old_owned)
+    if (!files_.count(path)) removed.push_back(path);
+  removal_check_(old_manifest, removed);
+}
+
 std::vector<OutputSet::Difference> OutputSet::differences(const std::string& folder,
                                                           const std::string& manifest_header) const {
   fs::path root = fs::path(folder).lexically_normal();
@@ -270,6 +278,7 @@ std::vector<OutputSet::Difference> OutputSet::differences(const std::string& fol
   if (root_exists && !S_ISDIR(root_st.st_mode)) refuse(root, "the output folder exists and is not a directory");
   OldFolder old{root, {}, {}};
   if (root_exists) read_manifest(old);
+  check_removals(old.manifest, old.owned);
 
   std::vector<Difference> out;
   auto previous = [&](const std::string& path) -> std::optional<std::string> {
@@ -321,6 +330,7 @@ int OutputSet::write(const std::string& folder, const std::string& manifest_head
 
   OldFolder old{root, {}, {}};
   if (root_exists) read_manifest(old);
+  check_removals(old.manifest, old.owned);
 
   const std::string manifest = manifest_text(manifest_header);
 

@@ -18,8 +18,10 @@
 // Stale staging directories of a killed run are removed by the next write().
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,10 +45,17 @@ class OutputSet {
   };
   std::vector<Difference> differences(const std::string& folder, const std::string& manifest_header) const;
 
+  // Asked by write() and differences(), before anything is written, with the old MANIFEST's text
+  // and the files it lists that this set would remove; it refuses by throwing (a SpecError).
+  using RemovalCheck = std::function<void(const std::string& old_manifest, const std::vector<std::string>& removed)>;
+  void set_removal_check(RemovalCheck check) { removal_check_ = std::move(check); }
+
  private:
   std::string manifest_text(const std::string& manifest_header) const;
+  void check_removals(const std::string& old_manifest, const std::set<std::string>& old_owned) const;
 
   std::map<std::string, std::string> files_;
+  RemovalCheck removal_check_;
 };
 
 // Whether `path` is a plain relative path: not empty, not absolute, no empty, "." or ".."

@@ -126,6 +126,11 @@ std::unique_ptr<Project> load_project(const std::string& spec_path, Overrides ov
         throw SpecError(output->where("namespace"), "not a valid namespace: " + why);
       project->cxx_namespace = *ns;
     }
+    if (auto lang = output->optional_string("lang")) {
+      if (*lang != "cxx" && *lang != "c99")
+        throw SpecError(output->where("lang"), "expected \"cxx\" or \"c99\", got '" + *lang + "'");
+      project->language = *lang;
+    }
     output->finish();
   }
   root.finish();

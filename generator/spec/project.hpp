@@ -10,6 +10,8 @@
 //   [latex]        optional spellings, name = "\\theta"
 //   [laws]         recipes = ["recipes/....toml", ...], relative to the spec file and inside its
 //                  folder (or a folder allowed with --allow-read)
+//   [output]       optional namespace (of the generated code) and lang ("cxx" or "c99"); the
+//                  command line's --namespace and --lang override them
 #pragma once
 
 #include <deque>
@@ -57,6 +59,7 @@ struct Project {
   std::string label;        // of the spec file
   std::string fingerprint;  // of the spec and every recipe, in order
   std::string cxx_namespace = "lawgen_generated";  // the spec's [output] namespace
+  std::string language;  // the spec's [output] lang: "cxx", "c99", or "" when it names none
   std::vector<std::string> overrides;  // the command line's --set, canonical (Overrides::canonical)
   std::vector<SourceFile> sources;
   ReadScope reads;

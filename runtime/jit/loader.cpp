@@ -144,7 +144,9 @@ std::pair<int, std::string> run_captured(const fs::path& program, const std::vec
 
 void generate(const fs::path& lawgen, const fs::path& spec, const fs::path& out, const fs::path& scratch) {
   const auto [status, errors] =
-      run_captured(lawgen, {"lawgen", "generate", spec.string(), "--out", out.string(), "--namespace", kNamespace},
+      // C++ whatever the spec's [output] lang says: the plugin compiles the registry.
+      run_captured(lawgen, {"lawgen", "generate", spec.string(), "--out", out.string(), "--namespace", kNamespace,
+                            "--lang", "cxx"},
                    scratch, "lawgen");
   if (status == 0) return;
   // lawgen's own one-line message (file:line:col: ...), passed through as the tool's.

@@ -145,6 +145,17 @@ add_dependencies(security_tests lawgen)
 lawgen_discover_tests(security_tests FILTER "-OutputSetSlow.*" LABELS quick cli security)
 lawgen_discover_tests(security_tests FILTER "OutputSetSlow.*" LABELS cli security slow TIMEOUT 900)
 
+# generate --law on the shipped lawgen (a spec of three small laws; the registry of a selection
+# compiled).
+add_executable(generate_law_tests test_generate_law.cpp)
+target_link_libraries(generate_law_tests PRIVATE GTest::gtest_main lawgen_warnings)
+target_compile_definitions(generate_law_tests PRIVATE
+  LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  LAWGEN_TEST_CXX="${CMAKE_CXX_COMPILER}"
+  LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
+add_dependencies(generate_law_tests lawgen)
+lawgen_discover_tests(generate_law_tests LABELS cli quick)
+
 # The bad-input corpus (bad_inputs/cases.txt) on the real lawgen binary, each case under a timeout
 # and a memory cap.
 add_executable(bad_input_tests test_bad_inputs.cpp)

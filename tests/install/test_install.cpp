@@ -9,7 +9,10 @@
 //     from a copy of the installed example with lawgen_add_laws, builds with the system compiler,
 //     and its fixed-step RK4 loop around pvtol.flat_bs ends where the installed lawsim does;
 //     editing the spec copy, one of its recipes or an installed template and rebuilding
-//     regenerates, and the result still matches lawsim told the same change with --set.
+//     regenerates, and the result still matches lawsim told the same change with --set;
+//   - a C project outside this tree (outside_c_project/, C only) generates pvtol.flat_bs alone as
+//     C99 with lawgen_add_laws(LANG c99 LAWS flat_bs): the law and its plant, the same bytes as
+//     the shipped generated/c99, and the installed embed_c loop on them ends where lawsim does.
 
 #include <cmath>
 #include <cstdlib>
@@ -99,6 +102,17 @@ class Install : public ::testing::Test {
   static void expect_no_tree_paths(const std::string& text, const std::string& what) {
     EXPECT_EQ(text.find(kSource.string()), std::string::npos) << what << " names the source tree:\n" << text;
     EXPECT_EQ(text.find(kBuild.string()), std::string::npos) << what << " names the build tree:\n" << text;
+  }
+
+  // The final plant state the installed lawsim reports for pvtol.flat_bs with `args`.
+  static std::map<std::string, double> lawsim_final_state(const std::vector<std::string>& args) {
+    std::vector<std::string> command = {(prefix_ / "bin" / "lawsim").string(), "--law", "pvtol.flat_bs", "--json"};
+    command.insert(command.end(), args.begin(), args.end());
+    const Result r = run_ok(command);
+    const testjson::Value final_state = testjson::parse(r.out)["summary"]["final_state"];
+    std::map<std::string, double> state;
+    for (std::size_t i = 0; i < final_state.keys.size(); ++i) state[final_state.keys[i]] = final_state.items[i].number;
+    return state;
   }
 
   static fs::path root_;
@@ -237,20 +251,14 @@ class OutsideProject : public Install {
 
   // The installed lawsim on the same run, with `set` (--set NAME=VALUE...).
   std::map<std::string, double> lawsim(const std::vector<std::string>& set) {
-    std::vector<std::string> args = {(prefix_ / "bin" / "lawsim").string(), "--law", "pvtol.flat_bs", "--method", "rk4",
-                                     "--t-end", kRun[0], "--h", kRun[1], "--json", "--ic"};
     std::string ic;
     for (std::size_t i = 2; i < kRun.size(); ++i) ic += (i > 2 ? "," : "") + kRun[i];
-    args.push_back(ic);
+    std::vector<std::string> args = {"--method", "rk4", "--t-end", kRun[0], "--h", kRun[1], "--ic", ic};
     for (const auto& s : set) {
       args.push_back("--set");
       args.push_back(s);
     }
-    const Result r = run_ok(args);
-    const testjson::Value final_state = testjson::parse(r.out)["summary"]["final_state"];
-    std::map<std::string, double> state;
-    for (std::size_t i = 0; i < final_state.keys.size(); ++i) state[final_state.keys[i]] = final_state.items[i].number;
-    return state;
+    return lawsim_final_state(args);
   }
 
   void expect_same_run(const std::vector<std::string>& set) {
@@ -306,6 +314,46 @@ TEST_F(OutsideProject, BuildsRunsAsLawsimAndRegeneratesWhenTheSpecChanges) {
   write_file(banner, read_file(banner) + marker + "\n");
   EXPECT_NE(build().find("lawgen: generating"), std::string::npos);
   EXPECT_NE(read_file(law).find(marker), std::string::npos);
+}
+
+// The embed_c loop from 1 m off the hover in x and y, 1 s at 1 kHz, against lawsim on the same
+// sampled loop; the tolerance is test_embed.cpp's (its header says why 1e-10 is ample).
+TEST_F(Install, ACProjectGeneratesOneLawAsC99AndRunsIt) {
+  const fs::path spec = root_ / "c-spec" / "pvtol";  // the shipped label: pvtol/pvtol.toml
+  fs::create_directories(spec.parent_path());
+  fs::copy(prefix_ / "share" / "lawgen" / "examples" / "pvtol", spec, fs::copy_options::recursive);
+  const fs::path build = root_ / "outside-c-build";
+  run_ok({CMAKE_EXE, "-S", OUTSIDE_C_PROJECT_DIR, "-B", build.string(), "-DCMAKE_PREFIX_PATH=" + prefix_.string(),
+          "-DLAWGEN_SPEC=" + (spec / "pvtol.toml").string(),
+          "-DLAWGEN_EMBED_C=" + (prefix_ / "share" / "lawgen" / "examples" / "embed_c" / "main.c").string()});
+  run_ok({CMAKE_EXE, "--build", build.string()});
+
+  // Only the law and its plant, as the full C99 generation shipped in generated/c99 has them.
+  const fs::path laws = build / "laws";
+  std::set<std::string> entries;
+  std::istringstream manifest(read_file(laws / "MANIFEST"));
+  for (std::string line; std::getline(manifest, line);)
+    if (!line.empty() && line[0] != '#') entries.insert(line);
+  EXPECT_EQ(entries, (std::set<std::string>{"pvtol/laws/flat_bs.h", "pvtol/plant.h"}));
+  for (const auto& file : entries)
+    EXPECT_EQ(read_file(laws / file), read_file(kSource / "generated" / "c99" / file)) << file;
+
+  const Result run = run_ok({(build / "embed_c").string(), "1"});
+  std::istringstream csv(run.out);
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  std::map<std::string, double> got;
+  std::istringstream names(header), values(row);
+  for (std::string name, value; std::getline(names, name, ',') && std::getline(values, value, ',');)
+    got[name] = std::stod(value);
+  const auto want = lawsim_final_state(
+      {"--method", "sampled:1000", "--ic", "1,0,1,0,0,0", "--t-end", "1", "--rtol", "1e-12", "--atol", "1e-14"});
+  ASSERT_EQ(want.size(), 6u);
+  for (const auto& [name, value] : want) {
+    ASSERT_TRUE(got.count(name)) << "embed_c printed no " << name << ":\n" << run.out;
+    EXPECT_NEAR(got.at(name), value, 1e-10) << name;
+  }
 }
 
 }  // namespace
