@@ -146,15 +146,18 @@ lawgen_discover_tests(security_tests FILTER "-OutputSetSlow.*" LABELS quick cli 
 lawgen_discover_tests(security_tests FILTER "OutputSetSlow.*" LABELS cli security slow TIMEOUT 900)
 
 # generate --law on the shipped lawgen (a spec of three small laws; the registry of a selection
-# compiled).
+# compiled); one test derives the whole PVTOL spec: slow.
 add_executable(generate_law_tests test_generate_law.cpp)
 target_link_libraries(generate_law_tests PRIVATE GTest::gtest_main lawgen_warnings)
 target_compile_definitions(generate_law_tests PRIVATE
   LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
+  LAWGEN_EXAMPLES_DIR="${LAWGEN_EXAMPLES_DIR}"
+  LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}"
   LAWGEN_TEST_CXX="${CMAKE_CXX_COMPILER}"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(generate_law_tests lawgen)
-lawgen_discover_tests(generate_law_tests LABELS cli quick)
+lawgen_discover_tests(generate_law_tests FILTER "-*Slow.*" LABELS cli quick)
+lawgen_discover_tests(generate_law_tests FILTER "*Slow.*" LABELS cli slow)
 
 # The bad-input corpus (bad_inputs/cases.txt) on the real lawgen binary, each case under a timeout
 # and a memory cap.

@@ -50,6 +50,20 @@ void write_file(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
 }
 
+// The registry in `out` compiles on its own and lists that many plants, laws and design maps.
+void expect_registry_compiles(const fs::path& out, int plants, int laws, int maps) {
+  const fs::path source = out.parent_path() / "use_registry.cpp";
+  std::ostringstream code;
+  code << "#include \"registry.hpp\"\n"
+       << "static_assert(lawgen_generated::kPlants.size() == " << plants << ", \"plants\");\n"
+       << "static_assert(lawgen_generated::kLaws.size() == " << laws << ", \"laws\");\n"
+       << "static_assert(lawgen_generated::kDesignMaps.size() == " << maps << ", \"design maps\");\n";
+  write_file(source, code.str());
+  const Result compiled = run_command(std::string(LAWGEN_TEST_CXX) + " -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I" +
+                                      out.string() + " " + source.string());
+  EXPECT_EQ(compiled.code, 0) << compiled.output;
+}
+
 class GenerateLaw : public ::testing::Test {
  protected:
   // One full generation of the spec, for the byte comparisons.
@@ -87,12 +101,7 @@ TEST_F(GenerateLaw, WritesTheNamedLawItsPlantAndARegistryOfJustThat) {
   EXPECT_NE(registry.find("\"mass.lqr\""), std::string::npos);
   EXPECT_EQ(registry.find("chain2"), std::string::npos) << registry;
   EXPECT_NE(registry.find("std::array<const LawInfo*, 1> kLaws"), std::string::npos) << registry;
-  const fs::path source = out.parent_path() / "use_registry.cpp";
-  write_file(source, "#include \"registry.hpp\"\nstatic_assert(lawgen_generated::kLaws.size() == 1, \"one law\");\n"
-                     "static_assert(lawgen_generated::kPlants.size() == 1, \"one plant\");\n");
-  const Result compiled = run_command(std::string(LAWGEN_TEST_CXX) + " -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I" +
-                                      out.string() + " " + source.string());
-  EXPECT_EQ(compiled.code, 0) << compiled.output;
+  expect_registry_compiles(out, 1, 1, 0);
 }
 
 TEST_F(GenerateLaw, TakesTheShortNameWhenOnlyOnePlantHasIt) {
@@ -203,6 +212,24 @@ TEST_F(GenerateLaw, TheSpecsOutputLangIsTheDefault) {
   ASSERT_EQ(run_lawgen("generate " + spec.string() + " --lang cxx --law chain2.bs --out " + (root / "cxx").string()).code, 0);
   EXPECT_EQ(manifest_entries(root / "cxx"),
             (std::set<std::string>{"chain2/laws/bs.hpp", "chain2/plant.hpp", "law_table.hpp", "registry.hpp"}));
+}
+
+// A law on a design model brings the true plant its design map leads to: the registry's map
+// needs that plant's entry. On the shipped PVTOL spec (a whole derivation: release only), every
+// header the same bytes as the checked-in generated/.
+TEST(GenerateLawSlow, ADesignModelsLawBringsTheTruePlant) {
+  const fs::path out = fresh_dir("law_pvtol") / "out";
+  const Result r = run_lawgen("generate " LAWGEN_EXAMPLES_DIR "/pvtol/pvtol.toml --law chain6.thesis_bs_derived --out " +
+                              out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::set<std::string> expected = {"chain6/laws/thesis_bs_derived.hpp", "chain6/plant.hpp", "law_table.hpp",
+                                          "pvtol/plant.hpp", "registry.hpp"};
+  EXPECT_EQ(manifest_entries(out), expected);
+  for (const auto& file : expected) {
+    if (file == "registry.hpp") continue;  // of this selection, compiled below
+    EXPECT_EQ(read_file(out / file), read_file(fs::path(LAWGEN_GENERATED_DIR) / file)) << file;
+  }
+  expect_registry_compiles(out, 2, 1, 1);
 }
 
 }  // namespace
