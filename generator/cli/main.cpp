@@ -14,7 +14,7 @@
 // it never thins out a full generation such as generated/.
 //
 // Exit codes (kExitCodes below, printed by --help): 0 ok, 1 a derived law fails a check (check --strict:
-// or is not shown Hurwitz everywhere), 2 bad input (nothing derived or written), 3 the generator's own
+// or is not shown Hurwitz everywhere), 2 bad input (nothing written), 3 the generator's own
 // algebra failed, 4 internal error.
 #include <CLI/CLI.hpp>
 
@@ -62,7 +62,8 @@ const char* const kFooter =
     "     Hurwitz) on a model its design can realize; designs resting on an unrealizable step\n"
     "     (printed 'assumes' or 'not realizable') and the thesis' printed laws are findings, not\n"
     "     failures; with --strict, also a derived law not decided at every point, or on such a design\n"
-    "  2  bad input: a spec, recipe or command-line error; nothing derived, nothing written\n"
+    "  2  bad input: a spec, recipe or command-line error; nothing written (a --law that names no\n"
+    "     law of SPEC is found once the derivation has named the laws)\n"
     "  3  the generator's own algebra failed an identity (internal derivation failure)\n"
     "  4  internal error\n"
     "Files read: SPEC, and recipes and included files inside SPEC's folder (symlinks resolved) or a\n"
@@ -453,7 +454,8 @@ int main(int argc, char** argv) {
                   "without the plant (flat_bs) when that is unambiguous. --out then holds the laws named, the "
                   "plants they need and, for cxx, the law table and a registry of just those laws (no report); "
                   "the MANIFEST's first line names them. Every recipe is still derived. --law never removes the "
-                  "files of a generation made without it: such an --out is refused (exit 2)");
+                  "files of a generation made without it: such an --out is refused (exit 2)")
+      ->allow_extra_args(false);  // one name per --law: `--law flat_bs SPEC` leaves SPEC the spec
   CLI::App* check = app.add_subcommand("check", "derive and verify the laws of SPEC, print what was checked");
   CLI::Option* check_spec = add_common(check, o, found);
   check->add_flag("--strict", o.strict,

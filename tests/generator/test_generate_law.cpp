@@ -109,6 +109,10 @@ TEST_F(GenerateLaw, TakesTheShortNameWhenOnlyOnePlantHasIt) {
   ASSERT_EQ(generate("--law lqr", root / "short").code, 0);
   ASSERT_EQ(generate("--law mass.lqr", root / "qualified").code, 0);
   EXPECT_EQ(read_tree(root / "short"), read_tree(root / "qualified"));
+  // One name per --law: a SPEC after it is the spec, not a second name.
+  const Result spec_after = run_lawgen("generate --law lqr " + kSpec + " --out " + (root / "spec_after").string());
+  ASSERT_EQ(spec_after.code, 0) << spec_after.output;
+  EXPECT_EQ(read_tree(root / "spec_after"), read_tree(root / "qualified"));
 
   // Two laws, in the project's order whatever the command line's; a repeated name counts once.
   const Result two = generate("--law chain3.bs --law lqr --law mass.lqr", root / "two");
