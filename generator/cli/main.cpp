@@ -103,10 +103,12 @@ CLI::Option* add_common(CLI::App* cmd, Options& o, const Resources& found) {
   CLI::Option* spec = cmd->add_option("spec", o.spec, "plant spec file (TOML)")->default_str(found.spec.describe());
   cmd->add_option("--set", o.set, "override a parameter's default (repeatable): name=value for a plant parameter or the one law "
                   "that has it, law.name=value for law `law`'s (its recipe's [law] name); a decimal number. The "
-                  "laws stay symbolic in every parameter: this moves kParamDefaults, listed in the banners");
+                  "laws stay symbolic in every parameter: this moves kParamDefaults, listed in the banners")
+      ->allow_extra_args(false);  // one value per occurrence, as --law: a SPEC after it stays the spec
   cmd->add_option("--allow-read", o.allow_read,
                   "also read recipes and included files from this folder (repeatable); by default only "
-                  "SPEC's folder is read");
+                  "SPEC's folder is read")
+      ->allow_extra_args(false);
   cmd->set_version_flag("--version", LAWGEN_VERSION);
   return spec;
 }

@@ -113,6 +113,14 @@ TEST_F(GenerateLaw, TakesTheShortNameWhenOnlyOnePlantHasIt) {
   const Result spec_after = run_lawgen("generate --law lqr " + kSpec + " --out " + (root / "spec_after").string());
   ASSERT_EQ(spec_after.code, 0) << spec_after.output;
   EXPECT_EQ(read_tree(root / "spec_after"), read_tree(root / "qualified"));
+  // So do --set and --allow-read, the other repeatable options.
+  const Result set_before_spec = run_lawgen("generate --law lqr --set k=0.7 " + kSpec + " --out " + (root / "set").string());
+  ASSERT_EQ(set_before_spec.code, 0) << set_before_spec.output;
+  EXPECT_NE(read_file(root / "set" / "mass" / "plant.hpp").find("--set k=0.7"), std::string::npos);
+  const Result allow_before_spec =
+      run_lawgen("generate --law lqr --allow-read " + root.string() + " " + kSpec + " --out " + (root / "allow").string());
+  ASSERT_EQ(allow_before_spec.code, 0) << allow_before_spec.output;
+  EXPECT_EQ(read_tree(root / "allow"), read_tree(root / "qualified"));
 
   // Two laws, in the project's order whatever the command line's; a repeated name counts once.
   const Result two = generate("--law chain3.bs --law lqr --law mass.lqr", root / "two");
