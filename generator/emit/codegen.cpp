@@ -266,20 +266,28 @@ mstch::array default_assignments(const std::vector<const Parameter*>& params, CS
 mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& params, const Target& t,
                           Identifiers& cxx, Identifiers& c) {
   reserve_fixed(t, cxx, c);
-  std::vector<std::string> pnames;
+  std::vector<std::string> pnames, punits;
   std::vector<double> defaults;
   for (const auto* prm : params) {
     pnames.push_back(prm->name);
+    punits.push_back(prm->unit);
     defaults.push_back(prm->value);
   }
   const auto states = names_of(p.state), inputs = names_of(p.input);
-  // The doc block's order of state[] and input[], with the units of the spec's [units].
-  auto documented = [&](const std::vector<std::string>& names) {
+  // The units of the spec's [units], one per name ("" where it gives none).
+  auto units_of = [&](const std::vector<std::string>& names) {
     std::vector<std::string> out;
     for (const auto& n : names) {
       const auto it = p.units.find(n);
-      out.push_back(with_unit(n, it == p.units.end() ? "" : it->second));
+      out.push_back(it == p.units.end() ? "" : it->second);
     }
+    return out;
+  };
+  const auto state_units = units_of(states), input_units = units_of(inputs);
+  // The doc block's order of state[] and input[], with their units.
+  auto documented = [&](const std::vector<std::string>& names, const std::vector<std::string>& units) {
+    std::vector<std::string> out;
+    for (size_t i = 0; i < names.size(); ++i) out.push_back(with_unit(names[i], units[i]));
     return join(out);
   };
   return mstch::map{{"prefix", t.prefix},
@@ -291,12 +299,15 @@ mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& p
                     {"state_names", name_list(states)},
                     {"input_names", name_list(inputs)},
                     {"param_names", name_list(pnames)},
+                    {"state_units", name_list(state_units)},
+                    {"input_units", name_list(input_units)},
+                    {"param_units", name_list(punits)},
                     {"param_defaults", constant_list(defaults)},
                     {"param_constraints", constraint_list(params)},
                     {"c_param_constraints", c_constraint_list(params, t)},
                     {"param_doc", text_nodes(param_doc(params))},
-                    {"state_list", text_node(documented(states))},
-                    {"input_list", text_node(documented(inputs))},
+                    {"state_list", text_node(documented(states, state_units))},
+                    {"input_list", text_node(documented(inputs, input_units))},
                     {"states", index_constants(states, "state", "state", t, cxx, c)},
                     {"inputs", index_constants(inputs, "input", "input", t, cxx, c)},
                     {"params", index_constants(pnames, "param", "parameter", t, cxx, c)},

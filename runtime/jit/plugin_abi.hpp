@@ -28,8 +28,8 @@ inline constexpr const char* kEntrySymbol = "lawgen_plugin_entry";
 
 // sizeof, alignof and the offset of every field the tools read, of PlantInfo, LawInfo and
 // DesignMapInfo, then sizeof(ParamConstraint).
-using TableLayout = std::array<std::uint32_t, 39>;
-inline constexpr std::size_t kLawLayoutAt = 15;  // where LawInfo's sizeof is
+using TableLayout = std::array<std::uint32_t, 43>;
+inline constexpr std::size_t kLawLayoutAt = 18;  // where LawInfo's sizeof is
 
 template <class Plant, class Law, class DesignMap, class Constraint>
 constexpr TableLayout table_layout() {
@@ -39,13 +39,15 @@ constexpr TableLayout table_layout() {
           LAWGEN_JIT_AT(Plant, num_inputs), LAWGEN_JIT_AT(Plant, num_params), LAWGEN_JIT_AT(Plant, state_names),
           LAWGEN_JIT_AT(Plant, input_names), LAWGEN_JIT_AT(Plant, param_names), LAWGEN_JIT_AT(Plant, param_defaults),
           LAWGEN_JIT_AT(Plant, param_constraints), LAWGEN_JIT_AT(Plant, rhs), LAWGEN_JIT_AT(Plant, num_angle_states),
-          LAWGEN_JIT_AT(Plant, angle_states),
+          LAWGEN_JIT_AT(Plant, angle_states), LAWGEN_JIT_AT(Plant, state_units), LAWGEN_JIT_AT(Plant, input_units),
+          LAWGEN_JIT_AT(Plant, param_units),
           static_cast<std::uint32_t>(sizeof(Law)), static_cast<std::uint32_t>(alignof(Law)),
           LAWGEN_JIT_AT(Law, name), LAWGEN_JIT_AT(Law, title), LAWGEN_JIT_AT(Law, plant),
           LAWGEN_JIT_AT(Law, num_ctrl_states), LAWGEN_JIT_AT(Law, num_params), LAWGEN_JIT_AT(Law, num_monitors),
           LAWGEN_JIT_AT(Law, ctrl_state_names), LAWGEN_JIT_AT(Law, ctrl_state_init), LAWGEN_JIT_AT(Law, param_names),
           LAWGEN_JIT_AT(Law, param_defaults), LAWGEN_JIT_AT(Law, param_constraints), LAWGEN_JIT_AT(Law, monitor_names),
           LAWGEN_JIT_AT(Law, eval), LAWGEN_JIT_AT(Law, monitors), LAWGEN_JIT_AT(Law, ctrl_init),
+          LAWGEN_JIT_AT(Law, param_units),
           static_cast<std::uint32_t>(sizeof(DesignMap)), static_cast<std::uint32_t>(alignof(DesignMap)),
           LAWGEN_JIT_AT(DesignMap, law), LAWGEN_JIT_AT(DesignMap, true_plant), LAWGEN_JIT_AT(DesignMap, design_from_plant),
           LAWGEN_JIT_AT(DesignMap, plant_from_design),

@@ -446,4 +446,25 @@ TEST(Cli, UnitsReachTheHeadersDocBlocks) {
   fs::remove_all(out);
 }
 
+// ... and the arrays a simulator reads: the plant header's kStateUnits, kInputUnits and
+// kParamUnits (the C99 header's *_UNITS macros), which the registry's PlantInfo points to.
+TEST(Cli, UnitsReachTheHeadersArraysAndTheRegistry) {
+  const fs::path out = fresh_dir("unit_arrays");
+  ASSERT_EQ(run("generate " + kSpecs + "/units.toml --out " + (out / "cxx").string()).code, 0);
+  const auto cxx = read_tree(out / "cxx");
+  const std::string& plant = cxx.at("mass/plant.hpp");
+  EXPECT_NE(plant.find(R"(kStateUnits[] = { "m", "m/s" };)"), std::string::npos) << plant;
+  EXPECT_NE(plant.find(R"(kInputUnits[] = { "N" };)"), std::string::npos) << plant;
+  EXPECT_NE(plant.find(R"(kParamUnits[] = { "kg", "N/m" };)"), std::string::npos) << plant;
+  const std::string& registry = cxx.at("registry.hpp");
+  EXPECT_NE(registry.find("mass::kStateUnits, mass::kInputUnits, mass::kParamUnits};"), std::string::npos) << registry;
+  ASSERT_EQ(run("generate --lang c99 " + kSpecs + "/units.toml --out " + (out / "c99").string()).code, 0);
+  const auto c99 = read_tree(out / "c99");
+  const std::string& c_plant = c99.at("mass/plant.h");
+  EXPECT_NE(c_plant.find(R"(_STATE_UNITS { "m", "m/s" })"), std::string::npos) << c_plant;
+  EXPECT_NE(c_plant.find(R"(_INPUT_UNITS { "N" })"), std::string::npos) << c_plant;
+  EXPECT_NE(c_plant.find(R"(_PARAM_UNITS { "kg", "N/m" })"), std::string::npos) << c_plant;
+  fs::remove_all(out);
+}
+
 }  // namespace

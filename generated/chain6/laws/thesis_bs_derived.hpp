@@ -85,6 +85,8 @@ enum Monitor : int {
   kMonitorV = 6,
 };
 inline constexpr const char* kParamNames[] = { "c1", "c2", "c3", "c4", "c5", "c6" };
+// Each parameter's unit = "..." in the spec or recipe, "" where it gives none.
+inline constexpr const char* kParamUnits[] = { "", "", "", "", "", "" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0, 1.0, 1.0, 1.0, 1.0 };
 inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "e1", "e2", "e3", "e4", "e5", "e6", "V" };

@@ -71,6 +71,8 @@ enum Monitor : int {
   kMonitorSmc = 0,
 };
 inline constexpr const char* kParamNames[] = { "k", "lambda" };
+// Each parameter's unit = "..." in the spec or recipe, "" where it gives none.
+inline constexpr const char* kParamUnits[] = { "", "" };
 inline constexpr double kParamDefaults[] = { 1.0, 1.0 };
 inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPositive, ParamConstraint::kPositive };
 inline constexpr const char* kMonitorNames[] = { "smc" };
