@@ -77,7 +77,9 @@ Summary:
   plant's coordinates its dynamics see only through sin and cos (theta of pvtol).
   A run that ends early stops where it ended: the summary and the CSV (every row up to that
   time, and a last row there) are written in full. The CSV may have at most {max_rows} rows
-  (--t-end / --output-dt).
+  (--t-end / --output-dt). Its header row names the columns bare (t, p, v, ...); --json gives
+  each column's unit ("columns": [{{"name": "t", "unit": "s"}}, ...]) and the parameters' units
+  ("parameter_units"), as the spec declares them ("" where it gives none).
 
 Laws from a spec (--spec FILE):
   lawsim runs lawgen on FILE, compiles the generated laws into a shared object with the C++
@@ -122,11 +124,7 @@ lawsim::Summary run_recorded(const Request& r) {
     usage_error("--csv: cannot write '{}': {}", *r.csv, e.code().message());
   }
   const gen::LawInfo& law = *r.law;
-  const gen::PlantInfo& plant = *law.plant;
-  lawsim::CsvWriter csv(file->stream(), lawsim::trajectory_columns(names_of(plant.state_names, plant.num_states),
-                                                                  names_of(plant.input_names, plant.num_inputs),
-                                                                  names_of(law.ctrl_state_names, law.num_ctrl_states),
-                                                                  names_of(law.monitor_names, law.num_monitors)));
+  lawsim::CsvWriter csv(file->stream(), lawsim::law_trajectory_columns(law));
   Eigen::VectorXd monitors(law.num_monitors);
   const auto sink = [&](double t, const auto& x, const auto& u, const auto& c) {
     if (law.num_monitors > 0) law.monitors(x.data(), c.data(), r.law_params.data(), monitors.data());

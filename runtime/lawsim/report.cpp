@@ -31,6 +31,7 @@ void print_json(const Request& r, const lawsim::Summary& s, const std::optional<
   j.key("law");
   lawsim::write_named_values(j, names_of(law.param_names, law.num_params), r.law_params);
   j.end_object();
+  lawsim::write_units(j, law);
   j.key("initial_state");
   lawsim::write_named_values(j, state_names, r.x0);
   j.key("initial_ctrl_state");

@@ -43,6 +43,45 @@ inline std::vector<std::string> trajectory_columns(const std::vector<std::string
   return columns;
 }
 
+// The unit of each of trajectory_columns(): "s" for t, then the states' and inputs' units as the
+// spec gives them ("" where it gives none), and "" for the controller states and monitors, which
+// have none in the spec. Column names stay bare in the CSV header (readers select by name); the
+// units travel beside it (lawsim --json, lawrun's plot axes).
+inline std::vector<std::string> trajectory_units(const std::vector<std::string>& state_units,
+                                                 const std::vector<std::string>& input_units, std::size_t num_ctrl_states,
+                                                 std::size_t num_monitors) {
+  std::vector<std::string> units{"s"};
+  units.insert(units.end(), state_units.begin(), state_units.end());
+  units.insert(units.end(), input_units.begin(), input_units.end());
+  units.insert(units.end(), num_ctrl_states + num_monitors, std::string());
+  return units;
+}
+
+namespace detail {
+inline std::vector<std::string> strings(const char* const* texts, int count) {
+  return count > 0 ? std::vector<std::string>(texts, texts + count) : std::vector<std::string>();
+}
+}  // namespace detail
+
+// The columns and their units of a generated law's trajectory (a LawInfo of law_table.hpp: a
+// template, so that this header needs no generated registry).
+template <class LawInfo>
+std::vector<std::string> law_trajectory_columns(const LawInfo& law) {
+  const auto& plant = *law.plant;
+  return trajectory_columns(detail::strings(plant.state_names, plant.num_states),
+                            detail::strings(plant.input_names, plant.num_inputs),
+                            detail::strings(law.ctrl_state_names, law.num_ctrl_states),
+                            detail::strings(law.monitor_names, law.num_monitors));
+}
+
+template <class LawInfo>
+std::vector<std::string> law_trajectory_units(const LawInfo& law) {
+  const auto& plant = *law.plant;
+  return trajectory_units(detail::strings(plant.state_units, plant.num_states),
+                          detail::strings(plant.input_units, plant.num_inputs),
+                          static_cast<std::size_t>(law.num_ctrl_states), static_cast<std::size_t>(law.num_monitors));
+}
+
 class CsvWriter {
  public:
   // Writes the header row to `out`, which must stay open while the writer is used. A name

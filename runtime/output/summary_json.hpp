@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "output/csv.hpp"
 #include "output/json.hpp"
 #include "simulation/run_class.hpp"
 #include "simulation/summary.hpp"
@@ -25,6 +26,41 @@ inline void write_named_values(JsonWriter& json, const std::vector<std::string>&
   json.begin_object();
   for (std::size_t i = 0; i < names.size(); ++i) json.key(names[i]).number(values[static_cast<Eigen::Index>(i)]);
   json.end_object();
+}
+
+// {"name": "text", ...}, e.g. parameters' units.
+inline void write_named_strings(JsonWriter& json, const std::vector<std::string>& names,
+                                const std::vector<std::string>& texts) {
+  if (names.size() != texts.size())
+    throw std::logic_error("write_named_strings: " + std::to_string(names.size()) + " names for " +
+                           std::to_string(texts.size()) + " texts");
+  json.begin_object();
+  for (std::size_t i = 0; i < names.size(); ++i) json.key(names[i]).string(texts[i]);
+  json.end_object();
+}
+
+// A law's units as the next two members: "parameter_units" {"plant": {...}, "law": {...}} and
+// "columns", the trajectory CSV's columns in order, [{"name", "unit"}, ...] ("" where the spec
+// gives no unit; the CSV's header row names the columns bare).
+template <class LawInfo>
+void write_units(JsonWriter& json, const LawInfo& law) {
+  const auto& plant = *law.plant;
+  json.key("parameter_units").begin_object();
+  json.key("plant");
+  write_named_strings(json, detail::strings(plant.param_names, plant.num_params),
+                      detail::strings(plant.param_units, plant.num_params));
+  json.key("law");
+  write_named_strings(json, detail::strings(law.param_names, law.num_params), detail::strings(law.param_units, law.num_params));
+  json.end_object();
+  json.key("columns").begin_array();
+  const auto columns = law_trajectory_columns(law), units = law_trajectory_units(law);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    json.begin_object();
+    json.key("name").string(columns[i]);
+    json.key("unit").string(units[i]);
+    json.end_object();
+  }
+  json.end_array();
 }
 
 // Writes the summary as the next value, an object with the members termination, final_time,

@@ -244,6 +244,30 @@ TEST_F(LawsimCli, CsvHasHeaderAndOneRowPerSample) {
   }
 }
 
+// The spec's units reach lawsim: --json names the CSV's columns in order, each with its unit ("s"
+// for t, "" for the controller state and the monitor, which have none), and every parameter's.
+TEST_F(LawsimCli, JsonGivesTheUnitOfEveryCsvColumnAndParameter) {
+  const fs::path csv = dir_ / "run.csv";
+  const testjson::Value v = run_json({"--law", "dblint.pd", "--t-end", "1", "--csv", csv.string()});
+  const std::vector<std::pair<std::string, std::string>> expected{{"t", "s"},   {"p", "m"},  {"v", "m/s"},
+                                                                  {"u", "N"},   {"xi", ""},  {"s", ""}};
+  ASSERT_EQ(v["columns"].items.size(), expected.size());
+  std::string header;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(v["columns"].items[i]["name"].string, expected[i].first);
+    EXPECT_EQ(v["columns"].items[i]["unit"].string, expected[i].second) << expected[i].first;
+    header += (i ? "," : "") + expected[i].first;
+  }
+  EXPECT_EQ(lines_of(read_file(csv))[0], header);  // the header row names the columns bare
+  EXPECT_EQ(v["parameter_units"]["plant"]["m"].string, "kg");
+  EXPECT_EQ(v["parameter_units"]["law"]["m"].string, "kg");
+  EXPECT_EQ(v["parameter_units"]["law"]["k"].string, "1/s");
+  const testjson::Value push = run_json({"--law", "dblint.push", "--t-end", "0.1"});
+  ASSERT_TRUE(push["parameter_units"]["law"].has("a"));
+  EXPECT_EQ(push["parameter_units"]["law"]["a"].kind, testjson::Value::Kind::kString);
+  EXPECT_EQ(push["parameter_units"]["law"]["a"].string, "");
+}
+
 TEST_F(LawsimCli, CsvOfALawWithoutControllerStateOrMonitors) {
   const fs::path csv = dir_ / "push.csv";
   const Result r = run({"--law", "dblint.push", "--t-end", "0.5", "--csv", csv.string()});

@@ -90,6 +90,7 @@ void write_run_json(lawsim::JsonWriter& j, const ReportInput& in, std::size_t i)
   }
   j.key("condition").string(condition_of(*run.scenario, run.law_model));
   j.key("csv").string(run.stem + ".csv");
+  lawsim::write_units(j, law);
   j.key("verdict");
   lawsim::write_verdict(j, o.verdict);
   j.key("metrics").begin_object();

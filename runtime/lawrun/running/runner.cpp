@@ -151,13 +151,9 @@ RunOutcome run_loop(Loop& closed_loop, const RunRequest& r, std::FILE* csv_file)
 
 }  // namespace
 
-std::vector<std::string> csv_columns(const gen::LawInfo& law) {
-  const gen::PlantInfo& plant = *law.plant;
-  return lawsim::trajectory_columns(names_of(plant.state_names, plant.num_states),
-                                    names_of(plant.input_names, plant.num_inputs),
-                                    names_of(law.ctrl_state_names, law.num_ctrl_states),
-                                    names_of(law.monitor_names, law.num_monitors));
-}
+std::vector<std::string> csv_columns(const gen::LawInfo& law) { return lawsim::law_trajectory_columns(law); }
+
+std::vector<std::string> csv_column_units(const gen::LawInfo& law) { return lawsim::law_trajectory_units(law); }
 
 namespace {
 

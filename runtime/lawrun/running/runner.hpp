@@ -93,6 +93,8 @@ struct RunOutcome {
 
 // The CSV header of a law's runs: t, states, inputs, controller states, monitors.
 std::vector<std::string> csv_columns(const gen::LawInfo& law);
+// Their units, parallel to csv_columns(): "s" for t, "" where the spec gives none.
+std::vector<std::string> csv_column_units(const gen::LawInfo& law);
 
 // Simulates one request, writing its trajectory as CSV to `csv` unless that is nullptr.
 RunOutcome execute(const RunRequest& request, std::FILE* csv);
