@@ -182,7 +182,7 @@ int write_output(const Options& opt, const Job& job, const lawrun::Registry& reg
                          &job.runs,     &outcomes,         nullptr,
                          &job.region_jobs, &region_results, &no_images};
 
-  const auto scripts = opt.no_plots ? std::vector<lawrun::PlotScript>() : lawrun::build_plot_scripts(in, job.plot_template);
+  const auto scripts = opt.no_plots ? std::vector<lawrun::PlotScript>() : lawrun::build_plot_scripts(in, job.plot_template, dir);
   const auto pictures =
       opt.no_plots ? std::vector<lawrun::RegionPicture>() : lawrun::build_region_pictures(in, job.region_template);
   std::vector<lawrun::PlotSet> sets;

@@ -3,6 +3,7 @@
 // derivation report it is given; without gnuplot, everything but the plots is still written and
 // the exit status is 1.
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 
@@ -283,6 +285,88 @@ TEST_F(LawrunCli, WithGnuplotTheRegionPictureIsWritten) {
   EXPECT_TRUE(fs::exists(png) && fs::file_size(png) > 0) << png;
   EXPECT_NE(read_file(out() / "report.md").find("](plots/region_roa_nominal_chain6.thesis_bs_derived.png)"),
             std::string::npos);
+}
+
+// The figures read at a glance: from the chain's start of figs. 4.16-4.17 the thesis' printed
+// backstepping spins x5 (the roll angle) up to thousands of radians, so its panels show the
+// angle wrapped and say how far it went; chain6.bs draws the very curves of
+// chain6.thesis_bs_derived, and the legend says so (of that pair only); the aircraft's axes carry
+// the spec's units.
+TEST_F(LawrunCli, TheFiguresMarkARunawayAngleCoincidingCurvesAndUnits) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  write_file(scenarios(), replaced(kGoodScenario, R"(laws = ["chain6.thesis_bs_derived"])",
+                                   R"(laws = ["chain6.thesis_bs_derived", "chain6.bs", "chain6.thesis_bs_printed", )"
+                                   R"("pvtol.thesis_bs_derived"])"));
+  const Result r = run();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string script = read_file(out() / "plots" / "bs_nominal.gp");
+  // The states figure's roll-angle panel and the roll phase portrait, both wrapped.
+  EXPECT_NE(script.find("set title 'roll angle, wrapped to (-π, π]: chain6.thesis_bs_printed reaches |x5| = "),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("roll: angle against rate, wrapped to (-π, π]"), std::string::npos) << script;
+  EXPECT_NE(script.find("using 1:(wrapped($6)) with points"), std::string::npos) << script;
+  EXPECT_NE(script.find("using (wrapped($6)):7 with points"), std::string::npos) << script;
+  EXPECT_NE(script.find("set ylabel 'x5 / theta [rad], wrapped'"), std::string::npos) << script;
+  // Unwrapped panels stay lines.
+  EXPECT_NE(script.find("using 1:2 lw 1.5"), std::string::npos) << script;
+  // The legend entries of a figure: the lines from its output to the next.
+  const auto legend_entry = [&](const std::string& figure, const std::string& law) {
+    const std::size_t from = script.find("set output 'plots/bs_nominal_" + figure + ".png'");
+    const std::size_t at = script.find("title '" + law + ": ", from);
+    return from == std::string::npos || at == std::string::npos ? std::string()
+                                                                 : script.substr(at, script.find('\n', at) - at);
+  };
+  for (const char* figure : {"states", "phase"}) {
+    EXPECT_NE(legend_entry(figure, "chain6.bs").find(" — curves coincide with chain6.thesis_bs_derived’s, drawn over them"),
+              std::string::npos)
+        << figure << "\n" << script;
+    for (const char* other : {"chain6.thesis_bs_derived", "chain6.thesis_bs_printed", "pvtol.thesis_bs_derived"}) {
+      const std::string entry = legend_entry(figure, other);
+      EXPECT_FALSE(entry.empty()) << other;
+      EXPECT_EQ(entry.find("curves coincide"), std::string::npos) << entry;
+    }
+  }
+  EXPECT_NE(script.find("set xlabel 't [s]'"), std::string::npos) << script;
+  EXPECT_NE(script.find("set ylabel 'x1 / x [m]'"), std::string::npos) << script;
+  EXPECT_NE(script.find("set ylabel 'x6 / omega [rad/s]'"), std::string::npos) << script;
+  EXPECT_TRUE(fs::exists(out() / "plots" / "bs_nominal_states.png"));
+}
+
+// A region picture colours every run class of the runtime its own way, with a legend entry
+// (and count) each: a slow start that converges is green like a fast one.
+TEST_F(LawrunCli, TheRegionPictureHasAColourAndALegendEntryPerRunClass) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  write_file(scenarios(), std::string(kGoodScenario) + kRegion);
+  const Result r = run();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string script = read_file(out() / "plots" / "region_roa_nominal_chain6.thesis_bs_derived.gp");
+  std::vector<std::string> colours;
+  const std::vector<std::pair<std::string, std::string>> classes{{"converged", "converged ("},
+                                                                 {"converged_after_roll", "converged after a full roll ("},
+                                                                 {"bounded", "bounded without converging ("},
+                                                                 {"tumbling", "tumbling ("},
+                                                                 {"diverged", "diverged ("},
+                                                                 {"stalled", "integrator stalled ("}};
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    const auto& [token, label] = classes[i];
+    const std::size_t clause = script.find("strcol(4) eq '" + token + "')");
+    ASSERT_NE(clause, std::string::npos) << token << "\n" << script;
+    const std::string line = script.substr(clause, script.find('\n', clause) - clause);
+    const std::size_t rgb = line.find("lc rgb '");
+    if (token == "converged") {
+      EXPECT_NE(line.find("lc palette"), std::string::npos) << line;  // shaded by settling time
+    } else {
+      ASSERT_NE(rgb, std::string::npos) << line;
+      colours.push_back(line.substr(rgb + 8, 7));
+    }
+    EXPECT_NE(script.find("set label " + std::to_string(i + 1) + " '" + label), std::string::npos)
+        << label << "\n" << script;
+  }
+  std::sort(colours.begin(), colours.end());
+  EXPECT_EQ(std::unique(colours.begin(), colours.end()), colours.end()) << "a colour per class";
+  EXPECT_NE(script.find("set palette defined (0 '#00441b', 1 '#a1d99b')"), std::string::npos) << "greens only";
+  EXPECT_NE(script.find("set xlabel 'x10'"), std::string::npos) << script;  // chain6 has no units
 }
 
 TEST_F(LawrunCli, WithGnuplotTheFiguresAreWritten) {

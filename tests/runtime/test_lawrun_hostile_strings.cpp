@@ -149,8 +149,11 @@ scenarios = ["bs", "bs_bias"]
                           "region_roa_nominal_chain6.thesis_bs_derived.png"}) {
     EXPECT_GT(fs::file_size(out / "plots" / png), 1000u) << png;
   }
-  // The title is in the script as one quoted string: its quotes typographic, its line breaks spaces.
-  const std::string script = read_file(out / "plots" / "bs_nominal.gp");
+  // The title is in the script as quoted strings, one per line of the wrapped title (joined by
+  // the template's ."\n".): its quotes typographic, its own line breaks spaces.
+  std::string script = read_file(out / "plots" / "bs_nominal.gp");
+  const std::string join = "'.\"\\n\".'";
+  for (std::size_t at = script.find(join); at != std::string::npos; at = script.find(join, at)) script.replace(at, join.size(), " ");
   EXPECT_NE(script.find(lawrun::gnuplot_quoted(all_hostile())), std::string::npos);
   EXPECT_NE(script.find("x system \"touch CANARY\" #"), std::string::npos);
   EXPECT_EQ(script.find("\nsystem"), std::string::npos);

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <optional>
 
 #include <fcntl.h>
@@ -35,7 +39,27 @@ struct Panel {
   std::string ylabel;
   std::vector<Series> series;
   bool time_axis = true;  // x is t; otherwise x is a state (a phase portrait)
+  // Which axis shows the roll angle (the scenario file's roll[0]), wrapped when it runs away.
+  bool x_roll_angle = false;
+  bool y_roll_angle = false;
 };
+
+// A roll angle beyond a full turn from upright has run away: its panels show it wrapped into
+// (-pi, pi], or every other trace would be a flat line at 0.
+constexpr double kRunawayAngle = lawsim::kFullTurn;
+
+// Two traces closer than this fraction of their panel's span everywhere are drawn as one line
+// (a panel is some 300 pixels high): the legend says they coincide.
+constexpr double kCoincidence = 1e-3;
+
+// Rough widths of a character of the figures' fonts (pngcairo, sans), in pixels: a title is
+// broken into lines that fit its image.
+constexpr double kTitleCharPixels = 9.5;  // 12 pt
+constexpr double kPanelCharPixels = 8.0;  // 10 pt
+
+// A run's CSV rows, header skipped, read back for the comparison of traces.
+using Trajectory = std::vector<std::vector<double>>;
+using Trajectories = std::map<const PlannedRun*, Trajectory>;
 
 struct Figure {
   std::string name;  // in the image's file name
@@ -51,12 +75,14 @@ int monitor_column(const gen::LawInfo& law, int monitor) {
   return 2 + law.plant->num_states + law.plant->num_inputs + law.num_ctrl_states + monitor;
 }
 
-// The union of the column's names across the panel's runs, for an axis label: "x / x1".
+// The union of the column's names and units across the panel's runs, for an axis label:
+// "x1 / x [m]", "t [s]".
 std::string label(const std::vector<Series>& series, bool x_axis) {
   std::vector<std::string> names;
   for (const auto& s : series) {
-    const auto columns = csv_columns(*s.run->law);
-    const std::string& name = columns[static_cast<std::size_t>((x_axis ? s.x_column : s.y_column) - 1)];
+    const auto column = static_cast<std::size_t>((x_axis ? s.x_column : s.y_column) - 1);
+    const std::string unit = csv_column_units(*s.run->law)[column];
+    const std::string name = csv_columns(*s.run->law)[column] + (unit.empty() ? "" : " [" + unit + "]");
     if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
   }
   std::string text;
@@ -120,10 +146,10 @@ std::vector<Figure> figures(const ReportInput& in, const std::vector<std::size_t
                    {"horizontal velocity", "", "", series(role(&PlantRoles::horizontal, 1))},
                    {"vertical displacement", "", "", series(role(&PlantRoles::vertical, 0))},
                    {"vertical velocity", "", "", series(role(&PlantRoles::vertical, 1))},
-                   {"roll angle", "", "", series(role(&PlantRoles::roll, 0))},
+                   {"roll angle", "", "", series(role(&PlantRoles::roll, 0)), true, false, true},
                    {"roll rate", "", "", series(role(&PlantRoles::roll, 1))}};
   Figure portraits{"phase", "phase portraits", 2, {}};
-  portraits.panels = {{"roll: angle against rate", "", "", series(phase(&PlantRoles::roll)), false},
+  portraits.panels = {{"roll: angle against rate", "", "", series(phase(&PlantRoles::roll)), false, true},
                       {"horizontal: displacement against velocity", "", "", series(phase(&PlantRoles::horizontal)),
                        false}};
 
@@ -166,7 +192,7 @@ std::vector<Figure> figures(const ReportInput& in, const std::vector<std::size_t
                          figure->panels.end());
     if (figure->panels.empty()) continue;
     for (auto& panel : figure->panels) {
-      panel.xlabel = panel.time_axis ? "t" : label(panel.series, true);
+      panel.xlabel = label(panel.series, true);
       panel.ylabel = label(panel.series, false);
     }
     if (figure->panels.size() == 1) figure->columns = 1;
@@ -188,30 +214,155 @@ mstch::map style(const Series& s, const Scenario& scenario, const ReportInput& i
                     {"dash", std::string(in.registry->is_design_model(*s.run->law->plant) ? "2" : "1")}};
 }
 
+// Characters as drawn: UTF-8 continuation bytes take no room of their own.
+std::size_t drawn_length(const std::string& text) {
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xc0) != 0x80; }));
+}
+
+// `text` broken at spaces into lines of at most `max_chars` characters (a longer word gets a line
+// of its own), for a title that must fit its image. Each break replaces one space: the lines
+// joined by spaces are `text`.
+std::vector<std::string> wrapped_lines(const std::string& text, double max_chars) {
+  std::vector<std::string> lines;
+  std::string line;
+  bool first_word = true;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    std::size_t to = text.find(' ', from);
+    if (to == std::string::npos) to = text.size();
+    const std::string word = text.substr(from, to - from);
+    if (!first_word && static_cast<double>(drawn_length(line) + 1 + drawn_length(word)) > max_chars) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line += (first_word ? "" : " ") + word;
+    }
+    first_word = false;
+    from = to + 1;
+  }
+  lines.push_back(line);
+  return lines;
+}
+
+// A title as the templates' title_lines: each line a single-quoted string, joined by newlines.
+mstch::array title_lines(const std::vector<std::string>& lines) {
+  mstch::array nodes;
+  for (const auto& line : lines) nodes.push_back(mstch::map{{"first", nodes.empty()}, {"text", line}});
+  return nodes;
+}
+
+// The largest |value| of a column of the panel's runs.
+double max_abs(const std::vector<Series>& series, bool x_axis, const Series** where) {
+  double most = 0.0;
+  for (const auto& s : series) {
+    const Extent& e = s.outcome->extents[static_cast<std::size_t>((x_axis ? s.x_column : s.y_column) - 1)];
+    if (e.empty()) continue;
+    const double m = std::max(std::abs(e.min), std::abs(e.max));
+    if (m > most) {
+      most = m;
+      *where = &s;
+    }
+  }
+  return most;
+}
+
+// Whether two series of a panel draw the same curve: the same number of rows, and every x and
+// y value within kCoincidence of the two runs' span of that column.
+bool coincide(const Series& a, const Series& b, const Trajectories& data) {
+  const auto ta = data.find(a.run), tb = data.find(b.run);
+  if (ta == data.end() || tb == data.end() || ta->second.empty() || ta->second.size() != tb->second.size()) return false;
+  for (const bool x_axis : {true, false}) {
+    const auto ca = static_cast<std::size_t>((x_axis ? a.x_column : a.y_column) - 1);
+    const auto cb = static_cast<std::size_t>((x_axis ? b.x_column : b.y_column) - 1);
+    Extent span = a.outcome->extents[ca];
+    span.add(b.outcome->extents[cb].min);
+    span.add(b.outcome->extents[cb].max);
+    const double tolerance = span.empty() ? 0.0 : kCoincidence * (span.max - span.min);
+    for (std::size_t row = 0; row < ta->second.size(); ++row) {
+      const auto& ra = ta->second[row];
+      const auto& rb = tb->second[row];
+      if (ca >= ra.size() || cb >= rb.size()) return false;
+      const double va = ra[ca], vb = rb[cb];
+      if (va == vb || (std::isnan(va) && std::isnan(vb))) continue;
+      if (!(std::abs(va - vb) <= tolerance)) return false;
+    }
+  }
+  return true;
+}
+
+// The earlier run of `legend_runs` whose curves `run` draws over in every panel of the figure
+// that shows both (and there is one), or nullptr.
+const Series* covered_run(const Figure& figure, const std::vector<const Series*>& legend_runs, std::size_t run,
+                          const Trajectories& data) {
+  for (std::size_t other = 0; other < run; ++other) {
+    bool shared = false, same = true;
+    for (const auto& panel : figure.panels) {
+      const auto find = [&](const PlannedRun* r) {
+        return std::find_if(panel.series.begin(), panel.series.end(), [&](const Series& s) { return s.run == r; });
+      };
+      const auto a = find(legend_runs[other]->run), b = find(legend_runs[run]->run);
+      if (a == panel.series.end() || b == panel.series.end()) continue;
+      shared = true;
+      if (!coincide(*a, *b, data)) {
+        same = false;
+        break;
+      }
+    }
+    if (shared && same) return legend_runs[other];
+  }
+  return nullptr;
+}
+
 mstch::map figure_node(const Figure& figure, const Scenario& scenario, const SweepPoint& point,
-                       const ReportInput& in, const std::string& image) {
+                       const ReportInput& in, const std::string& image, const Trajectories& data) {
+  const int columns = figure.columns;
+  const int width = 700 * columns;
+  const double panel_chars = (static_cast<double>(width - 100) / columns - 90) / kPanelCharPixels;
   mstch::array panels;
+  std::size_t panel_title_lines = 1;
   std::vector<const Series*> legend_runs;  // every run drawn in the figure, once
   for (const auto& panel : figure.panels) {
+    // A roll angle that ran away is drawn wrapped, as points (a wrapped line would jump across
+    // the panel at every turn); the title says how far it went.
+    const Series* runaway = nullptr;
+    const double reach = panel.x_roll_angle || panel.y_roll_angle ? max_abs(panel.series, panel.x_roll_angle, &runaway) : 0.0;
+    const bool wrap_x = reach > kRunawayAngle && panel.x_roll_angle;
+    const bool wrap_y = reach > kRunawayAngle && panel.y_roll_angle;
+    std::string title = panel.title;
+    if (wrap_x || wrap_y) {
+      const auto column = static_cast<std::size_t>((wrap_x ? runaway->x_column : runaway->y_column) - 1);
+      const std::string unit = csv_column_units(*runaway->run->law)[column];
+      title += fmt::format(", wrapped to (-π, π]: {} reaches |{}| = {:.4g}{}", runaway->run->law->name,
+                           csv_columns(*runaway->run->law)[column], reach, unit.empty() ? "" : " " + unit);
+    }
     mstch::array series;
     for (const auto& s : panel.series) {
       mstch::map node = style(s, scenario, in);
       node.insert({{"first", series.empty()},
                    {"file", s.run->stem + ".csv"},
                    {"x", std::to_string(s.x_column)},
-                   {"y", std::to_string(s.y_column)}});
+                   {"y", std::to_string(s.y_column)},
+                   {"wrap_x", wrap_x},
+                   {"wrap_y", wrap_y},
+                   {"points", wrap_x || wrap_y}});
       series.push_back(std::move(node));
       const bool listed = std::any_of(legend_runs.begin(), legend_runs.end(),
                                       [&](const Series* other) { return other->run == s.run; });
       if (!listed) legend_runs.push_back(&s);
     }
-    const std::optional<Range> xrange =
-        panel.time_axis ? std::optional<Range>(Range{0.0, scenario.duration}) : fitted(panel.series, true);
-    panels.push_back(mstch::map{{"title", panel.title},
-                                {"xlabel", panel.xlabel},
-                                {"ylabel", panel.ylabel},
+    const Range wrapped{-lawsim::kPi - 0.15, lawsim::kPi + 0.15};
+    const std::optional<Range> xrange = panel.time_axis ? std::optional<Range>(Range{0.0, scenario.duration})
+                                        : wrap_x        ? std::optional<Range>(wrapped)
+                                                        : fitted(panel.series, true);
+    const std::optional<Range> yrange = wrap_y ? std::optional<Range>(wrapped) : fitted(panel.series, false);
+    const auto lines = wrapped_lines(title, panel_chars);
+    panel_title_lines = std::max(panel_title_lines, lines.size());
+    panels.push_back(mstch::map{{"title_lines", title_lines(lines)},
+                                {"xlabel", panel.xlabel + (wrap_x ? ", wrapped" : "")},
+                                {"ylabel", panel.ylabel + (wrap_y ? ", wrapped" : "")},
                                 {"xrange", range_node(xrange)},
-                                {"yrange", range_node(fitted(panel.series, false))},
+                                {"yrange", range_node(yrange)},
                                 {"series", series}});
   }
   std::sort(legend_runs.begin(), legend_runs.end(), [&](const Series* a, const Series* b) {
@@ -221,26 +372,35 @@ mstch::map figure_node(const Figure& figure, const Scenario& scenario, const Swe
     return position(a) < position(b);
   });
   mstch::array legend;
-  for (const Series* s : legend_runs) {
+  for (std::size_t i = 0; i < legend_runs.size(); ++i) {
+    const Series* s = legend_runs[i];
+    std::string text = fmt::format("{}: {}", s->run->law->name, s->outcome->verdict.text);
+    // A later run is drawn over an earlier one: say so where it hides it.
+    if (const Series* under = covered_run(figure, legend_runs, i, data)) {
+      text += fmt::format(" — curves coincide with {}'s, drawn over them", under->run->law->name);
+    }
     mstch::map node = style(*s, scenario, in);
-    node.insert({{"first", legend.empty()}, {"title", fmt::format("{}: {}", s->run->law->name, s->outcome->verdict.text)}});
+    node.insert({{"first", legend.empty()}, {"title", text}});
     legend.push_back(std::move(node));
   }
 
   // Sizes in pixels; gnuplot's multiplot margins and spacing are fractions of the image. The
-  // legend, an entry a line, gets a strip of its own under the panels.
-  const int columns = figure.columns;
+  // title's lines and the top row's panel titles get a strip above the panels, the legend, an
+  // entry a line, a strip of its own under them.
   const int rows = static_cast<int>((figure.panels.size() + static_cast<std::size_t>(columns) - 1) /
                                     static_cast<std::size_t>(columns));
-  const int width = 700 * columns;
+  const std::string title =
+      fmt::format("{}{}, {}: {} — {}, {} runs", scenario.name,
+                  scenario.figures ? fmt::format(" (thesis figs. {})", *scenario.figures) : "", figure.title,
+                  scenario.title, point.text(), scenario.plot_method.label());
+  const auto lines = wrapped_lines(title, (width - 40) / kTitleCharPixels);
+  const int top = 25 + 19 * static_cast<int>(lines.size()) + 17 * static_cast<int>(panel_title_lines);
   const int legend_height = 20 + 17 * static_cast<int>(legend_runs.size());
-  const int height = 60 + 360 * rows + legend_height;
+  const int height = top + 360 * rows + legend_height + 5;
   const auto fraction = [](int pixels, int of) { return fmt::format("{:.4f}", static_cast<double>(pixels) / of); };
   return mstch::map{
       {"output", image},
-      {"title", fmt::format("{}{}, {}: {} — {}, {} runs", scenario.name,
-                            scenario.figures ? fmt::format(" (thesis figs. {})", *scenario.figures) : "",
-                            figure.title, scenario.title, point.text(), scenario.plot_method.label())},
+      {"title_lines", title_lines(lines)},
       {"rows", std::to_string(rows)},
       {"columns", std::to_string(columns)},
       {"width", std::to_string(width)},
@@ -248,13 +408,36 @@ mstch::map figure_node(const Figure& figure, const Scenario& scenario, const Swe
       {"left", fraction(75, width)},
       {"right", fraction(width - 25, width)},
       {"bottom", fraction(legend_height + 50, height)},
-      {"top", fraction(height - 55, height)},
+      {"top", fraction(height - top, height)},
       {"xspacing", fraction(90, width)},
-      {"yspacing", fraction(95, height)},
+      {"yspacing", fraction(78 + 17 * static_cast<int>(panel_title_lines), height)},
       {"legend_bottom", fraction(8, height)},
       {"panels", panels},
       {"legend", legend},
   };
+}
+
+// The CSV rows of a run (header skipped), or none when the file cannot be read or parsed: then
+// nothing is said to coincide with it.
+Trajectory read_trajectory(const std::string& path) {
+  std::ifstream file(path);
+  Trajectory rows;
+  std::string line;
+  if (!std::getline(file, line)) return {};
+  while (std::getline(file, line)) {
+    std::vector<double> row;
+    const char* at = line.c_str();
+    for (;;) {
+      char* end = nullptr;
+      row.push_back(std::strtod(at, &end));
+      if (end == at) return {};
+      if (*end == '\0') break;
+      if (*end != ',') return {};
+      at = end + 1;
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 }  // namespace
@@ -286,6 +469,53 @@ std::string render_gnuplot(const std::string& template_text, const mstch::map& c
   return mstch::render(template_text, context);
 }
 
+// How a region picture draws each run class: the converged starts shaded by settling time in
+// greens (the palette of region.gp.mustache; `colour` is the legend's), every other class in a
+// colour and point type of its own.
+struct ClassStyle {
+  lawsim::RunClass run_class;
+  const char* colour;
+  int point_type;  // pngcairo: 5 filled square, 9 filled triangle, 7 filled circle, 2 cross, 11 filled
+                   // triangle down, 6 open circle
+};
+constexpr ClassStyle kClassStyles[] = {
+    {lawsim::RunClass::kConverged, "#238b45", 5},  {lawsim::RunClass::kConvergedAfterRoll, "#17becf", 9},
+    {lawsim::RunClass::kBounded, "#e6ab02", 7},    {lawsim::RunClass::kTumbling, "#7b3294", 2},
+    {lawsim::RunClass::kDiverged, "#d62728", 11}, {lawsim::RunClass::kStalled, "#7f7f7f", 6}};
+static_assert(std::size(kClassStyles) == std::size(lawsim::kRunClasses), "a style for every run class");
+
+// Region legends: entries this wide, rows this high (pixels).
+constexpr int kClassLegendWidth = 270;
+constexpr int kClassLegendRow = 22;
+
+int class_legend_rows(int width) {
+  const int per_row = std::max(1, (width - 40) / kClassLegendWidth);
+  return (static_cast<int>(std::size(kClassStyles)) + per_row - 1) / per_row;
+}
+
+// The region template's `classes`: one legend entry (with the class' count) and one plot clause
+// per class, the legend in rows of as many entries as fit the width, its first row
+// `legend_top` pixels above the image's bottom.
+mstch::array class_nodes(const RegionResult& result, int width, int height, int legend_top) {
+  const int per_row = std::max(1, (width - 40) / kClassLegendWidth);
+  mstch::array nodes;
+  for (std::size_t i = 0; i < std::size(kClassStyles); ++i) {
+    const ClassStyle& style = kClassStyles[i];
+    const int row = static_cast<int>(i) / per_row, column = static_cast<int>(i) % per_row;
+    nodes.push_back(mstch::map{
+        {"first", i == 0},
+        {"number", std::to_string(i + 1)},
+        {"token", std::string(lawsim::to_string(style.run_class))},
+        {"legend", fmt::format("{} ({})", lawsim::label(style.run_class), result.count(style.run_class))},
+        {"colour", std::string(style.colour)},
+        {"pt", std::to_string(style.point_type)},
+        {"shaded", style.run_class == lawsim::RunClass::kConverged},
+        {"legend_x", fmt::format("{:.4f}", (20.0 + kClassLegendWidth * column) / width)},
+        {"legend_y", fmt::format("{:.4f}", static_cast<double>(legend_top - kClassLegendRow * row) / height)}});
+  }
+  return nodes;
+}
+
 // A grid axis' range padded by half a grid step (or by 1 for a single value), so that the
 // outermost points are not drawn on the border.
 mstch::node grid_range(const GridAxis& axis) {
@@ -295,17 +525,24 @@ mstch::node grid_range(const GridAxis& axis) {
 
 }  // namespace
 
-std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text) {
+std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text,
+                                           const std::string& out_dir) {
   std::vector<PlotScript> scripts;
   for (const auto& scenario : in.file->scenarios) {
     for (const auto& point : in.file->plot_points) {
       const std::string base = fmt::format("plots/{}_{}", scenario.name, point.label());
       PlotScript script{base + ".gp", "", PlotSet{&scenario, point, {}}};
+      const auto runs = plotted_runs(in, scenario, point);
+      Trajectories data;
+      for (const auto i : runs) {
+        const PlannedRun& run = (*in.runs)[i];
+        data[&run] = read_trajectory(out_dir + "/" + run.stem + ".csv");
+      }
       mstch::array nodes;
-      for (const auto& figure : figures(in, plotted_runs(in, scenario, point))) {
+      for (const auto& figure : figures(in, runs)) {
         const std::string image = fmt::format("{}_{}.png", base, figure.name);
         script.set.images.push_back({fmt::format("{}, {}: {}", scenario.name, point.text(), figure.title), image});
-        nodes.push_back(figure_node(figure, scenario, point, in, image));
+        nodes.push_back(figure_node(figure, scenario, point, in, image, data));
       }
       script.text = render_gnuplot(template_text, mstch::map{{"script", script.path}, {"figures", nodes}});
       scripts.push_back(std::move(script));
@@ -331,29 +568,39 @@ std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const st
                                   {"value", fmt::format("{}", value)},
                                   {"tolerance", fmt::format("{:.3g}", 1e-6 * step)}});
     }
-    // Panels of 420 pixels in at most four columns, a strip under them for the legend and the
-    // colour box; a grid point is drawn about as wide as its cell (a point size of 1 is about 6
-    // pixels in pngcairo).
+    // Panels of 420 pixels in at most four columns, the title's lines above them, a strip under
+    // them for the legend and the colour box; a grid point is drawn about as wide as its cell (a
+    // point size of 1 is about 6 pixels in pngcairo).
     const int columns = std::min(slices.count, 4);
     const int rows = (slices.count + columns - 1) / columns;
     const int width = 420 * columns;
-    const int height = 70 + 400 * rows + 130;
-    const int cell_pixels = 330 / std::max(region.axes[0].count, region.axes[1].count);
-    const auto fraction = [](int pixels, int of) { return fmt::format("{:.4f}", static_cast<double>(pixels) / of); };
     const std::string title =
         fmt::format("region {}: {} at {}, {} for {:.3g} s — {} of {} starts converged ({:.1f} %)", region.name,
                     job.law->name, job.point.text(), region.method.label(), region.duration,
                     result.count(lawsim::RunClass::kConverged), result.cells.size(), 100.0 * result.converged_fraction());
+    const auto lines = wrapped_lines(title, (width - 40) / kTitleCharPixels);
+    const int top = 41 + 19 * static_cast<int>(lines.size());
+    const int colour_box = 75;  // the colour box and its label, at the bottom
+    const int bottom = 50 + kClassLegendRow * class_legend_rows(width) + colour_box;
+    const int height = top + 400 * rows - 40 + bottom;
+    const int cell_pixels = 330 / std::max(region.axes[0].count, region.axes[1].count);
+    const auto fraction = [](int pixels, int of) { return fmt::format("{:.4f}", static_cast<double>(pixels) / of); };
+    // "x0 [m]": the grid's states in the ic plant's coordinates, with their units.
+    const auto axis_label = [&](const GridAxis& axis) {
+      const std::string unit = region.ic_plant->state_units[axis.index];
+      return axis.state + "0" + (unit.empty() ? "" : " [" + unit + "]");
+    };
     const mstch::map context{
         {"script", base + ".gp"},
         {"output", image},
         {"csv", job.stem + ".csv"},
-        {"title", title},
-        {"xlabel", region.axes[0].state + "0"},
-        {"ylabel", region.axes[1].state + "0"},
+        {"title_lines", title_lines(lines)},
+        {"xlabel", axis_label(region.axes[0])},
+        {"ylabel", axis_label(region.axes[1])},
         {"xrange", grid_range(region.axes[0])},
         {"yrange", grid_range(region.axes[1])},
         {"cbmax", fmt::format("{}", region.duration)},
+        {"cblabel", std::string("settling time of the converged starts [s]")},
         {"pointsize", fmt::format("{:.2f}", std::clamp(cell_pixels / 6.0, 0.3, 3.0))},
         {"rows", std::to_string(rows)},
         {"columns", std::to_string(columns)},
@@ -361,12 +608,12 @@ std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const st
         {"height", std::to_string(height)},
         {"left", fraction(60, width)},
         {"right", fraction(width - 20, width)},
-        {"bottom", fraction(180, height)},
-        {"top", fraction(height - 60, height)},
+        {"bottom", fraction(bottom, height)},
+        {"top", fraction(height - top, height)},
         {"xspacing", fraction(60, width)},
         {"yspacing", fraction(90, height)},
-        {"legend_bottom", fraction(110, height)},
-        {"colorbox_bottom", fraction(55, height)},
+        {"classes", class_nodes(result, width, height, bottom - 60)},
+        {"colorbox_bottom", fraction(colour_box - 20, height)},
         {"colorbox_height", fraction(12, height)},
         {"panels", panels},
     };

@@ -46,8 +46,10 @@ struct PlotScript {
 };
 
 // The scripts for every scenario at every plot point of the file, rendered from `template_text`
-// (ReportInput's plots member is not used).
-std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text);
+// (ReportInput's plots member is not used). The runs' CSVs are read back from `out_dir` to find
+// traces that coincide (the legend says so: one would hide the other).
+std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::string& template_text,
+                                           const std::string& out_dir);
 
 // The picture of one region job: a panel per value of the grid's third state, each start a point
 // at its first two states, converged ones coloured by settling time.
