@@ -117,7 +117,8 @@ TEST_F(LawsimCli, JsonSummaryMatchesTheClosedForm) {
     const testjson::Value v =
         run_json({"--law", "dblint.pd", "--ic", "1,0", "--t-end", "3", "--set", "k=" + std::to_string(k)});
     EXPECT_EQ(v.keys, (std::vector<std::string>{"law", "plant", "method", "rtol", "atol", "t_end", "parameters",
-                                                "initial_state", "initial_ctrl_state", "verdict", "summary"}));
+                                                "parameter_units", "columns", "initial_state", "initial_ctrl_state",
+                                                "verdict", "summary"}));
     EXPECT_EQ(v["verdict"]["class"].string, "bounded");  // not at rest by t = 3
     EXPECT_EQ(v["law"].string, "dblint.pd");
     EXPECT_EQ(v["plant"].string, "dblint");

@@ -294,12 +294,18 @@ TEST_F(LawrunCli, WithGnuplotTheRegionPictureIsWritten) {
 // the spec's units.
 TEST_F(LawrunCli, TheFiguresMarkARunawayAngleCoincidingCurvesAndUnits) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
-  write_file(scenarios(), replaced(kGoodScenario, R"(laws = ["chain6.thesis_bs_derived"])",
-                                   R"(laws = ["chain6.thesis_bs_derived", "chain6.bs", "chain6.thesis_bs_printed", )"
-                                   R"("pvtol.thesis_bs_derived"])"));
+  std::string text = replaced(kGoodScenario, R"(laws = ["chain6.thesis_bs_derived"])",
+                              R"(laws = ["chain6.thesis_bs_derived", "chain6.bs", "chain6.thesis_bs_printed", )"
+                              R"("pvtol.thesis_bs_derived"])");
+  write_file(scenarios(), replaced(text, "[plants.chain6]",
+                                   "[plants.pvtol]\nhorizontal = [\"x\", \"vx\"]\nvertical = [\"y\", \"vy\"]\n"
+                                   "roll = [\"theta\", \"omega\"]\n\n[plants.chain6]"));
   const Result r = run();
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string script = read_file(out() / "plots" / "bs_nominal.gp");
+  // Titles are wrapped into lines joined by ."\n".: joined back by spaces here.
+  std::string script = read_file(out() / "plots" / "bs_nominal.gp");
+  const std::string join = "'.\"\\n\".'";
+  for (std::size_t at = script.find(join); at != std::string::npos; at = script.find(join, at)) script.replace(at, join.size(), " ");
   // The states figure's roll-angle panel and the roll phase portrait, both wrapped.
   EXPECT_NE(script.find("set title 'roll angle, wrapped to (-π, π]: chain6.thesis_bs_printed reaches |x5| = "),
             std::string::npos)
@@ -318,13 +324,13 @@ TEST_F(LawrunCli, TheFiguresMarkARunawayAngleCoincidingCurvesAndUnits) {
                                                                  : script.substr(at, script.find('\n', at) - at);
   };
   for (const char* figure : {"states", "phase"}) {
-    EXPECT_NE(legend_entry(figure, "chain6.bs").find(" — curves coincide with chain6.thesis_bs_derived’s, drawn over them"),
+    EXPECT_NE(legend_entry(figure, "chain6.bs").find("; coincides with chain6.thesis_bs_derived (drawn over it)"),
               std::string::npos)
         << figure << "\n" << script;
     for (const char* other : {"chain6.thesis_bs_derived", "chain6.thesis_bs_printed", "pvtol.thesis_bs_derived"}) {
       const std::string entry = legend_entry(figure, other);
       EXPECT_FALSE(entry.empty()) << other;
-      EXPECT_EQ(entry.find("curves coincide"), std::string::npos) << entry;
+      EXPECT_EQ(entry.find("coincides"), std::string::npos) << entry;
     }
   }
   EXPECT_NE(script.find("set xlabel 't [s]'"), std::string::npos) << script;

@@ -377,7 +377,7 @@ mstch::map figure_node(const Figure& figure, const Scenario& scenario, const Swe
     std::string text = fmt::format("{}: {}", s->run->law->name, s->outcome->verdict.text);
     // A later run is drawn over an earlier one: say so where it hides it.
     if (const Series* under = covered_run(figure, legend_runs, i, data)) {
-      text += fmt::format(" — curves coincide with {}'s, drawn over them", under->run->law->name);
+      text += fmt::format("; coincides with {} (drawn over it)", under->run->law->name);
     }
     mstch::map node = style(*s, scenario, in);
     node.insert({{"first", legend.empty()}, {"title", text}});
@@ -581,7 +581,7 @@ std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const st
     const auto lines = wrapped_lines(title, (width - 40) / kTitleCharPixels);
     const int top = 41 + 19 * static_cast<int>(lines.size());
     const int colour_box = 75;  // the colour box and its label, at the bottom
-    const int bottom = 50 + kClassLegendRow * class_legend_rows(width) + colour_box;
+    const int bottom = 70 + kClassLegendRow * class_legend_rows(width) + colour_box;
     const int height = top + 400 * rows - 40 + bottom;
     const int cell_pixels = 330 / std::max(region.axes[0].count, region.axes[1].count);
     const auto fraction = [](int pixels, int of) { return fmt::format("{:.4f}", static_cast<double>(pixels) / of); };
@@ -612,7 +612,7 @@ std::vector<RegionPicture> build_region_pictures(const ReportInput& in, const st
         {"top", fraction(height - top, height)},
         {"xspacing", fraction(60, width)},
         {"yspacing", fraction(90, height)},
-        {"classes", class_nodes(result, width, height, bottom - 60)},
+        {"classes", class_nodes(result, width, height, bottom - 75)},
         {"colorbox_bottom", fraction(colour_box - 20, height)},
         {"colorbox_height", fraction(12, height)},
         {"panels", panels},
