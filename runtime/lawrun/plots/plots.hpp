@@ -12,7 +12,10 @@
 //
 // Axis ranges: a diverging run would squash every other trace into a flat line, so each panel's
 // range is fitted to the runs that did not diverge (the diverging ones leave the frame, and say
-// so in the legend); only when all of them diverged is gnuplot left to autoscale.
+// so in the legend); only when all of them diverged is gnuplot left to autoscale. A roll angle
+// beyond a full turn is drawn wrapped into (-pi, pi], the panel title saying how far it went.
+// Axes carry the spec's units ("x [m]", "t [s]"); a run whose curves coincide with an earlier
+// one's in every panel of a figure says so in the legend (it hides them).
 #pragma once
 
 #include <stdexcept>
@@ -52,7 +55,8 @@ std::vector<PlotScript> build_plot_scripts(const ReportInput& in, const std::str
                                            const std::string& out_dir);
 
 // The picture of one region job: a panel per value of the grid's third state, each start a point
-// at its first two states, converged ones coloured by settling time.
+// at its first two states in the colour of its run class (converged ones in greens by settling
+// time), a legend entry with the count per class.
 struct RegionPicture {
   std::string script_path;  // relative to the output folder, e.g. "plots/region_roa_eps0.1_g1_pvtol.flat_bs.gp"
   std::string script;
