@@ -337,6 +337,19 @@ TEST_F(LawrunCli, TheFiguresMarkARunawayAngleCoincidingCurvesAndUnits) {
   EXPECT_NE(script.find("set ylabel 'x1 / x [m]'"), std::string::npos) << script;
   EXPECT_NE(script.find("set ylabel 'x6 / omega [rad/s]'"), std::string::npos) << script;
   EXPECT_TRUE(fs::exists(out() / "plots" / "bs_nominal_states.png"));
+  // The run JSON gives the units too: the aircraft's from its spec, the chain's none.
+  const auto summary = testjson::parse(read_file(out() / "summary.json"));
+  for (const auto& run : summary["runs"].items) {
+    const bool aircraft = run["law"].string == "pvtol.thesis_bs_derived";
+    ASSERT_GT(run["columns"].items.size(), 5u);
+    EXPECT_EQ(run["columns"].items[0]["name"].string, "t");
+    EXPECT_EQ(run["columns"].items[0]["unit"].string, "s");
+    EXPECT_EQ(run["columns"].items[5]["name"].string, aircraft ? "theta" : "x5");
+    EXPECT_EQ(run["columns"].items[5]["unit"].string, aircraft ? "rad" : "") << run["law"].string;
+    if (aircraft) {
+      EXPECT_EQ(run["parameter_units"]["plant"]["eps"].string, "m");
+    }
+  }
 }
 
 // A region picture colours every run class of the runtime its own way, with a legend entry
