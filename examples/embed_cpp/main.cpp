@@ -23,7 +23,7 @@ namespace law = lawgen_generated::pvtol_flat_bs;
 
 // The law this loop was written and checked against: regenerating it from another spec or with
 // other --set overrides changes the fingerprint, and the build stops here until someone looks.
-static_assert(LAWGEN_GENERATED_PVTOL_FLAT_BS_FINGERPRINT == 0x2942e9a895cc5825ULL,
+static_assert(LAWGEN_GENERATED_PVTOL_FLAT_BS_FINGERPRINT == 0x78e1ae3e900a2f8cULL,
               "pvtol.flat_bs was regenerated: check the loop against the new law, then update this value");
 
 namespace {

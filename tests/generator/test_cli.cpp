@@ -175,8 +175,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "plant mass", "both become the identifier"},
         BadInput{"index_constant_of_the_units_array", kSpecs + "/units_collision.toml", "units_collision.toml",
                  "plant mass", "state 'units' and the header's kStateUnits both become the identifier 'kStateUnits'"},
-        BadInput{"index_constant_of_the_units_array_c99", "--lang c99 " + kSpecs + "/units_collision.toml",
-                 "units_collision.toml", "plant mass", "both become the identifier 'LAWGEN_GENERATED_MASS_STATE_UNITS'"}),
+        // A C-only collision (kStateUNITS in C++): refused in both languages, as every collision is.
+        BadInput{"index_constant_of_the_units_array_c99", "--lang c99 " + kSpecs + "/units_collision_c99.toml",
+                 "units_collision_c99.toml", "plant mass",
+                 "state 'uNITS' and the header's LAWGEN_GENERATED_MASS_STATE_UNITS both become the identifier "
+                 "'LAWGEN_GENERATED_MASS_STATE_UNITS'"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
 TEST(Cli, CheckOfTheShippedSpecExitsZeroWithItsFindings) {

@@ -409,7 +409,8 @@ TEST_F(LawsimSpec, AnUntrustedCacheOrAForeignPluginIsRefused) {
              "#!/bin/sh\nout=; prev=\nfor a in \"$@\"; do [ \"$prev\" = --out ] && out=$a; prev=$a; done\n\"" +
                  kLawgen.string() +
                  "\" \"$@\" || exit $?\n"
-                 "sed -i 's/^  const double\\* input_max;$/&\\n  const double* input_extra;/' \"$out/law_table.hpp\"\n",
+                 "sed -i '/^struct PlantInfo/,/^};/ s/^  const char\\* const\\* param_units;.*$/&\\n  const double* input_extra;/' "
+                 "\"$out/law_table.hpp\"\n",
              fs::perms::owner_all);
   const fs::path other_cache = dir_ / "other-cache";
   expect_refused(lawsim(with({"--spec", (kExamples / "quadrotor" / "quadrotor.toml").string(), "--cache-dir",
