@@ -115,6 +115,36 @@ class Install : public ::testing::Test {
     return state;
   }
 
+  // The outside C project configured and built in `build` from a copy of the installed PVTOL
+  // example, with `fold` passed as lawgen_add_laws' FOLD when not empty.
+  static void build_c_project(const fs::path& build, const std::string& fold = "") {
+    const fs::path spec = root_ / "c-spec" / "pvtol";  // the shipped label: pvtol/pvtol.toml
+    if (!fs::exists(spec)) {
+      fs::create_directories(spec.parent_path());
+      fs::copy(prefix_ / "share" / "lawgen" / "examples" / "pvtol", spec, fs::copy_options::recursive);
+    }
+    std::vector<std::string> configure{CMAKE_EXE, "-S", OUTSIDE_C_PROJECT_DIR, "-B", build.string(),
+                                       "-DCMAKE_PREFIX_PATH=" + prefix_.string(), "-DLAWGEN_SPEC=" + (spec / "pvtol.toml").string(),
+                                       "-DLAWGEN_EMBED_C=" + (prefix_ / "share" / "lawgen" / "examples" / "embed_c" / "main.c").string()};
+    if (!fold.empty()) configure.push_back("-DLAWGEN_FOLD=" + fold);
+    run_ok(configure);
+    run_ok({CMAKE_EXE, "--build", build.string()});
+  }
+
+  // embed_c's final state ("name,..." then "value,...") by name.
+  static std::map<std::string, double> embed_c_final_state(const fs::path& build) {
+    const Result run = run_ok({(build / "embed_c").string(), "1"});
+    std::istringstream csv(run.out);
+    std::string header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    std::map<std::string, double> got;
+    std::istringstream names(header), values(row);
+    for (std::string name, value; std::getline(names, name, ',') && std::getline(values, value, ',');)
+      got[name] = std::stod(value);
+    return got;
+  }
+
   static fs::path root_;
   static fs::path prefix_;
 };
@@ -319,14 +349,8 @@ TEST_F(OutsideProject, BuildsRunsAsLawsimAndRegeneratesWhenTheSpecChanges) {
 // The embed_c loop from 1 m off the hover in x and y, 1 s at 1 kHz, against lawsim on the same
 // sampled loop; the tolerance is test_embed.cpp's (its header says why 1e-10 is ample).
 TEST_F(Install, ACProjectGeneratesOneLawAsC99AndRunsIt) {
-  const fs::path spec = root_ / "c-spec" / "pvtol";  // the shipped label: pvtol/pvtol.toml
-  fs::create_directories(spec.parent_path());
-  fs::copy(prefix_ / "share" / "lawgen" / "examples" / "pvtol", spec, fs::copy_options::recursive);
   const fs::path build = root_ / "outside-c-build";
-  run_ok({CMAKE_EXE, "-S", OUTSIDE_C_PROJECT_DIR, "-B", build.string(), "-DCMAKE_PREFIX_PATH=" + prefix_.string(),
-          "-DLAWGEN_SPEC=" + (spec / "pvtol.toml").string(),
-          "-DLAWGEN_EMBED_C=" + (prefix_ / "share" / "lawgen" / "examples" / "embed_c" / "main.c").string()});
-  run_ok({CMAKE_EXE, "--build", build.string()});
+  build_c_project(build);
 
   // Only the law and its plant, as the full C99 generation shipped in generated/c99 has them.
   const fs::path laws = build / "laws";
@@ -338,20 +362,36 @@ TEST_F(Install, ACProjectGeneratesOneLawAsC99AndRunsIt) {
   for (const auto& file : entries)
     EXPECT_EQ(read_file(laws / file), read_file(kSource / "generated" / "c99" / file)) << file;
 
-  const Result run = run_ok({(build / "embed_c").string(), "1"});
-  std::istringstream csv(run.out);
-  std::string header, row;
-  std::getline(csv, header);
-  std::getline(csv, row);
-  std::map<std::string, double> got;
-  std::istringstream names(header), values(row);
-  for (std::string name, value; std::getline(names, name, ',') && std::getline(values, value, ',');)
-    got[name] = std::stod(value);
+  const auto got = embed_c_final_state(build);
   const auto want = lawsim_final_state(
       {"--method", "sampled:1000", "--ic", "1,0,1,0,0,0", "--t-end", "1", "--rtol", "1e-12", "--atol", "1e-14"});
   ASSERT_EQ(want.size(), 6u);
   for (const auto& [name, value] : want) {
-    ASSERT_TRUE(got.count(name)) << "embed_c printed no " << name << ":\n" << run.out;
+    ASSERT_TRUE(got.count(name)) << "embed_c printed no " << name;
+    EXPECT_NEAR(got.at(name), value, 1e-10) << name;
+  }
+}
+
+// lawgen_add_laws(... FOLD flat_bs.*) reaches lawgen as --fold: the header's banner says so, the
+// folded parameters are marked fixed, the code has fewer operations, and the run (at the
+// defaults, which folding keeps) still ends where lawsim's does.
+TEST_F(Install, FoldInLawgenAddLawsFoldsTheLawsParameters) {
+  const fs::path build = root_ / "outside-c-fold-build";
+  build_c_project(build, "flat_bs.*");
+  const std::string law = read_file(build / "laws" / "pvtol" / "laws" / "flat_bs.h");
+  EXPECT_NE(law.find("--fold flat_bs.*"), std::string::npos) << law.substr(0, 2000);
+  EXPECT_NE(law.find("_PARAM_FIXED"), std::string::npos);
+  const auto ops = [](const std::string& header) {
+    const size_t at = header.find("/// Total ops: ");
+    return at == std::string::npos ? -1 : std::stoi(header.substr(at + 15));
+  };
+  EXPECT_LT(ops(law), ops(read_file(kSource / "generated" / "c99" / "pvtol" / "laws" / "flat_bs.h")));
+  const auto got = embed_c_final_state(build);
+  const auto want = lawsim_final_state(
+      {"--method", "sampled:1000", "--ic", "1,0,1,0,0,0", "--t-end", "1", "--rtol", "1e-12", "--atol", "1e-14"});
+  ASSERT_EQ(want.size(), 6u);
+  for (const auto& [name, value] : want) {
+    ASSERT_TRUE(got.count(name)) << "embed_c printed no " << name;
     EXPECT_NEAR(got.at(name), value, 1e-10) << name;
   }
 }
