@@ -29,6 +29,7 @@ add_library(lawgen_core STATIC
   laws/steps_checks.cpp
   laws/steps_structure.cpp
   laws/steps_lqr.cpp
+  laws/steps_swing_up.cpp
   laws/riccati.cpp
   laws/steps_adaptive.cpp
   laws/adaptive.cpp
@@ -39,6 +40,7 @@ add_library(lawgen_core STATIC
   transforms/working_system.cpp
   transforms/coordinate_change.cpp
   transforms/input_transform.cpp
+  transforms/partial_linearization.cpp
   transforms/normal_form.cpp
   check/definiteness.cpp
   check/zero_dynamics.cpp

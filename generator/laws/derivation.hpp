@@ -83,6 +83,8 @@ struct Derivation {
   // sign_nz(x) -> 0 for every x a linearize step shifted away from its singular value: the law
   // without the shifts, the one whose identities hold exactly.
   GiNaC::exmap unshift;
+  // The coordinates a pfl step made into inputs (q'' = v): the actuated part of an energy swing-up.
+  std::vector<GiNaC::ex> linearized_coordinates;
 
   std::vector<NamedExpr> monitors;       // in working states
   std::vector<Parameter> params;         // the recipe's own (gains)

@@ -51,7 +51,8 @@ void run_step(StepContext& c, TomlTable& t) {
       {"lyapunov", lyapunov},         {"zero_dynamics", zero_dynamics_step},
       {"lagrangian", lagrangian},     {"linearize", linearize},
       {"unknown", unknown},           {"adaptive", adaptive},
-      {"structure", structure},       {"lqr", lqr}};
+      {"structure", structure},       {"lqr", lqr},
+      {"pfl", pfl},                   {"energy_swing_up", energy_swing_up}};
   auto it = kinds.find(r.kind);
   if (it == kinds.end()) {
     std::string known;

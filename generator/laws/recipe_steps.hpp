@@ -35,7 +35,16 @@
 //   lqr             q = [diagonal] or q_matrix = [[...]], r or r_matrix, gain_prefix = "k": at the
 //                   plant's equilibrium, u = u_trim - K (x - x_eq) with K = R^-1 B^T P of the Riccati
 //                   equation of the linearization; K's entries become the law's parameters
-//                   <prefix>_<input>_<state>                            -> <name>.K.<i>.<j>, .u.<input>
+//                   <prefix>_<input>_<state>; wrap_angles = true: angles enter as sin(x - x_eq);
+//                   export = { u = "name" }: define the law as `name`, close no loop
+//                                                                       -> <name>.K.<i>.<j>, .u.<input>
+//   pfl             coordinates = [...], new = [v...]: partial feedback linearization, q'' = v
+//                                                                       -> <name>.u.<input>, .det, .rhs.<state>
+//   energy_swing_up gain, width, local = { u = "expression" }, energy (default: the unactuated
+//                   part's), centering = { state = "gain" }: energy control after a pfl, E' = beta v
+//                   checked, blended into the local law by exp(-sum (1 - cos a)/(1 - cos width))
+//                                                                       -> <name>.E, .E_dot, .beta,
+//                                                                          .v_swing, .w, .u.<input>
 #pragma once
 
 #include <map>

@@ -1,7 +1,7 @@
 // What the step kinds of recipe_steps.cpp share: reading symbols, gains and states from a step's
 // table, printing for the step record, and the step functions themselves (one file per theme:
 // steps_transforms.cpp, steps_laws.cpp, steps_checks.cpp,
-// steps_adaptive.cpp, steps_structure.cpp). Internal to the recipe loader.
+// steps_adaptive.cpp, steps_structure.cpp, steps_lqr.cpp, steps_swing_up.cpp). Internal to the recipe loader.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -48,6 +48,7 @@ void coordinates(StepContext& c, TomlTable& t, StepRecord& r);
 void inputs(StepContext& c, TomlTable& t, StepRecord& r);
 void extend(StepContext& c, TomlTable& t, StepRecord& r);
 void linearize(StepContext& c, TomlTable& t, StepRecord& r);
+void pfl(StepContext& c, TomlTable& t, StepRecord& r);
 void realize_step(StepContext& c, TomlTable& t, StepRecord& r);
 void surface(StepContext& c, TomlTable& t, StepRecord& r);
 void sliding_mode(StepContext& c, TomlTable& t, StepRecord& r);
@@ -62,6 +63,7 @@ void unknown(StepContext& c, TomlTable& t, StepRecord& r);
 void adaptive(StepContext& c, TomlTable& t, StepRecord& r);
 void structure(StepContext& c, TomlTable& t, StepRecord& r);
 void lqr(StepContext& c, TomlTable& t, StepRecord& r);
+void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r);
 
 // Whether `a` and `b` hold the same symbols in the same order.
 bool same_symbols(const std::vector<GiNaC::ex>& a, const std::vector<GiNaC::ex>& b);

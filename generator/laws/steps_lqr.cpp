@@ -10,9 +10,15 @@
 // local, a full turn away from x_eq it does not recognize the equilibrium. An equilibrium value
 // with pi in it (q1 = pi/2) becomes a parameter too (q1_eq), its default the double, its exact
 // value pi/2 in every check: emitted code holds rationals only.
+//
+// `wrap_angles = true` feeds an angle state (Plant::angle_states) in as sin(x - x_eq): the same
+// linearization, the same K, but a law that sees the equilibrium again a full turn away. With
+// `export = { u = "name" }` the step closes no loop: it defines `name` as the law of u for later
+// steps (an energy swing-up blends into it near the equilibrium).
 #include <Eigen/Core>
 
 #include <complex>
+#include <optional>
 #include <cstdio>
 #include <stdexcept>
 
@@ -136,9 +142,17 @@ void lqr(StepContext& c, TomlTable& t, StepRecord& r) {
   const std::string computed_at = parameters_text(p, A, B);
 
   // u = u_trim - K (x - x_eq), K's entries the law's parameters.
-  GiNaC::exmap law, x_eq;
-  for (const auto& x : w.states)
+  GiNaC::exmap law, x_eq, error;
+  const bool wrap = t.boolean("wrap_angles", false);
+  std::vector<bool> angle(static_cast<size_t>(n), false);
+  if (wrap)
+    for (const size_t i : p.angle_states()) angle[i] = true;
+  for (size_t i = 0; i < w.states.size(); ++i) {
+    const ex x = w.states[i];
     x_eq[x] = emittable(c, symbol_name(x) + "_eq", point.at(x), "the equilibrium's " + symbol_name(x), where);
+    error[x] = angle[i] ? GiNaC::sin(x - x_eq.at(x)) : x - x_eq.at(x);
+  }
+  std::optional<TomlTable> exported = t.optional_table("export");
   for (Eigen::Index i = 0; i < m; ++i) {
     const ex u = w.inputs[static_cast<size_t>(i)];
     ex value = emittable(c, symbol_name(u) + "_trim", point.at(u), "the trim input " + symbol_name(u), where);
@@ -153,16 +167,18 @@ void lqr(StepContext& c, TomlTable& t, StepRecord& r) {
       validate_parameter(k);
       k.symbol = declare_symbol(c.scope, k.name, where, "k_{" + tex_name(c, u) + "," + tex_name(c, x) + "}");
       c.d.param_values[k.symbol] = exact_value(k.value);
-      value -= k.symbol * (x - x_eq.at(x));
+      value -= k.symbol * error.at(x);
       c.d.record(r.name + ".K." + std::to_string(i) + "." + std::to_string(j), exact_value(k.value));
       c.d.params.push_back(std::move(k));
     }
     law[u] = value;
     c.d.record(r.name + ".u." + symbol_name(u), value);
     r.math.push_back(tex_name(c, u) + " = " + tex(c, value));
+    if (exported) export_name(c, exported->string(symbol_name(u)), value, exported->where(symbol_name(u)));
   }
   for (const auto& x : w.states) c.d.operating_point[x] = point.at(x);
-  w.substitute_inputs(law);
+  if (exported) exported->finish();
+  else w.substitute_inputs(law);
 
   std::string weights = "Q = diag(" + numbers_text(Q.diagonal()) + ")" + (Q.isDiagonal() ? "" : " plus off-diagonal terms") +
                         ", R = diag(" + numbers_text(R.diagonal()) + ")" + (R.isDiagonal() ? "" : " plus off-diagonal terms");
@@ -178,8 +194,11 @@ void lqr(StepContext& c, TomlTable& t, StepRecord& r) {
                     "refinement): relative residual " + short_number(lq.relative_residual) +
                     ", P symmetric positive definite; closed-loop poles of the linearization " + poles + ".");
   r.notes.push_back("The gains " + prefix + "_<input>_<state> are the law's parameters, their defaults the computed K: "
-                    "retuning them, or other plant parameters, keeps the trim input but not the optimality. Angle "
-                    "states enter as x - x_eq without wrapping: a local law.");
+                    "retuning them, or other plant parameters, keeps the trim input but not the optimality. " +
+                    std::string(wrap ? "Angle states enter as sin(x - x_eq): the same linearization, periodic in the angle; "
+                                       "still a local law."
+                                     : "Angle states enter as x - x_eq without wrapping: a local law."));
+  if (exported) r.notes.push_back("Exported for later steps; this step closes no loop.");
   c.d.findings.push_back("LQR gain computed at " + computed_at + ", weights " + weights);
 }
 

@@ -1,16 +1,19 @@
-// Step kinds that transform the working system: coordinates, inputs, extend, linearize.
+// Step kinds that transform the working system: coordinates, inputs, extend, linearize, pfl.
 #include "laws/step_support.hpp"
 
 #include <functional>
 #include <stdexcept>
 
 #include "check/identity.hpp"
+#include "check/structure.hpp"
 #include "laws/realize.hpp"
+#include "model/lagrange.hpp"
 #include "symbolic/functions.hpp"
 #include "symbolic/traverse.hpp"
 #include "transforms/coordinate_change.hpp"
 #include "transforms/input_transform.hpp"
 #include "transforms/normal_form.hpp"
+#include "transforms/partial_linearization.hpp"
 
 namespace lawgen::steps {
 
@@ -231,6 +234,50 @@ void linearize(StepContext& c, TomlTable& t, StepRecord& r) {
   r.math.push_back("\\det A(x) = " + tex(c, st.determinant));
   r.notes.push_back("Relative degrees " + degrees + " (sum " + std::to_string(total) + " = the state dimension: no zero dynamics); " +
                     "the inputs " + res.explanation.substr(0, res.explanation.find(':')) + " give y_k^(r_k) = v_k.");
+}
+
+// --- pfl ---------------------------------------------------------------------------------------
+
+void pfl(StepContext& c, TomlTable& t, StepRecord& r) {
+  WorkingSystem& w = c.d.ws;
+  const Plant& p = *w.plant;
+  PartialLinearization request;
+  for (const auto& n : t.strings("coordinates")) request.coordinates.push_back(state_named(c, n, t.where("coordinates")));
+  request.new_inputs = symbols_list(c, t, "new", true);
+  const std::vector<ex> old_inputs = w.inputs;
+  PartialLinearizationResult res;
+  try {
+    res = partially_linearize(w, request);
+  } catch (const std::invalid_argument& e) {
+    throw SpecError(t.where("coordinates"), e.what());
+  }
+  // Collocated: a generalized force acts on every chosen coordinate (the spec's [lagrangian.forces]).
+  size_t actuated = 0;
+  if (p.lagrange)
+    for (const auto& q : request.coordinates)
+      for (size_t i = 0; i < p.lagrange->q.size(); ++i)
+        if (GiNaC::ex(p.lagrange->q[i]).is_equal(q) && !p.lagrange->forces[i].is_zero()) ++actuated;
+  const std::string kind = !p.lagrange ? "" : actuated == request.coordinates.size() ? "collocated" : actuated == 0 ? "non-collocated" : "mixed";
+  for (const auto& q : request.coordinates) c.d.linearized_coordinates.push_back(q);
+  for (const auto& u : old_inputs) {
+    const ex value = res.inputs.at(u);
+    c.d.record(r.name + ".u." + symbol_name(u), value);
+    r.math.push_back(tex_name(c, u) + " = " + tex(c, value));
+  }
+  c.d.record(r.name + ".det", res.determinant);
+  r.math.push_back("\\det B(x) = " + tex(c, res.determinant));
+  record_rhs(c, r.name, r);
+  std::string coords, made;
+  for (size_t i = 0; i < request.coordinates.size(); ++i) {
+    coords += (coords.empty() ? "" : ", ") + symbol_name(request.coordinates[i]);
+    made += (made.empty() ? "" : ", ") + symbol_name(request.coordinates[i]) + "'' = " + symbol_name(request.new_inputs[i]);
+  }
+  r.notes.push_back((kind.empty() ? std::string("Partial") : "Partial (" + kind + ")") + " feedback linearization: " + made +
+                    " (" + res.how + " after the change), wherever det B = " +
+                    emit::to_text(printable(res.determinant)) + " is not 0; the other coordinates keep their dynamics, "
+                    "driven by the new inputs.");
+  c.d.findings.push_back((kind.empty() ? std::string("partial") : kind) + " partial feedback linearization of " + coords +
+                         " (det B = " + emit::to_text(printable(res.determinant)) + ")");
 }
 
 }  // namespace lawgen::steps

@@ -16,6 +16,7 @@ add_executable(generator_tests
   test_structure.cpp
   test_hurwitz_region.cpp
   test_lqr.cpp
+  test_swing_up.cpp
   test_op_budget.cpp
 )
 target_link_libraries(generator_tests PRIVATE lawgen_core GTest::gtest_main lawgen_warnings)
