@@ -41,8 +41,9 @@
 //   pfl             coordinates = [...], new = [v...]: partial feedback linearization, q'' = v
 //                                                                       -> <name>.u.<input>, .det, .rhs.<state>
 //   energy_swing_up gain, width, local = { u = "expression" }, energy (default: the unactuated
-//                   part's), centering = { state = "gain" }: energy control after a pfl, E' = beta v
-//                   checked, blended into the local law by exp(-sum (1 - cos a)/(1 - cos width))
+//                   part's), centering = { state = "gain" }, on_failure = "refuse"|"report": energy
+//                   control after a pfl, E' = beta v checked, blended into the local law by
+//                   exp(-sum (1 - cos a)/(1 - cos width))
 //                                                                       -> <name>.E, .E_dot, .beta,
 //                                                                          .v_swing, .w, .u.<input>
 #pragma once

@@ -6,7 +6,8 @@
 // the unactuated coordinates at the equilibrium (0 there; a spring on the cart drops out; from
 // the spec's own energies, or `energy = "..."`), must obey
 // E' = beta(x) v exactly: that is checked, and a plant where E' has a part v does not multiply
-// (the Furuta pendulum's centrifugal term) is refused with that part as the reason. Then
+// (the Furuta pendulum's own energy, with its centrifugal term) is refused with that part as the
+// reason, or, with on_failure = "report", the part is a finding and the loop stays open. Then
 //
 //     v_swing = -k E beta - sum_i c_i (x_i - x_i,eq)     (the optional `centering` gains c_i)
 //
@@ -73,11 +74,25 @@ void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r) {
   const ex E_dot = w.derivative(E);
   const ex beta = canonical_simplify(E_dot.diff(vs));
   if (contains_symbol(beta, v)) throw SpecError(where, "E' is not affine in " + symbol_name(v));
-  const ex drift = canonical_simplify(substitute(E_dot, {{v, ex(0)}}));
+  const ex drift = canonical_simplify(substitute(E_dot, {{v, ex(0)}})).normal();
   const IdentityResult no_drift = check_identity(drift, 0);
-  if (!no_drift.holds)
-    throw SpecError(where, "energy swing-up does not apply: E' = beta*" + symbol_name(v) + " + (" + emit::to_text(printable(drift)) +
-                               "), a part the input does not multiply, so the input cannot steer the energy alone");
+  const std::string on_failure = t.optional_string("on_failure").value_or("refuse");
+  if (on_failure != "refuse" && on_failure != "report") throw SpecError(t.where("on_failure"), "must be \"refuse\" or \"report\"");
+  if (!no_drift.holds) {
+    const std::string reason = "energy swing-up does not apply: E' = beta*" + symbol_name(v) + " + (" +
+                               emit::to_text(printable(drift)) + "), a part the input does not multiply, so the input cannot "
+                               "steer the energy alone";
+    if (on_failure == "refuse") throw SpecError(where, reason);
+    // A finding for the report: the loop stays open, so the recipe must not emit a law.
+    for (const char* key : {"gain", "centering", "width", "local"}) t.accept(key);
+    c.d.record(r.name + ".E", E);
+    c.d.record(r.name + ".E_dot", E_dot);
+    r.math.push_back("E = " + tex(c, printable(E)));
+    r.math.push_back("\\dot E = " + tex(c, printable(beta)) + "\\, " + tex_name(c, v) + " + " + tex(c, printable(drift)));
+    r.notes.push_back(reason + " (" + no_drift.witness + ").");
+    c.d.findings.push_back(reason);
+    return;
+  }
 
   const ex k = constant_expression(c, t.expression("gain"), "gain");
   if (at_defaults(c, k, t.where("gain"), "the gain") <= 0) throw SpecError(t.where("gain"), "the gain must be positive");
@@ -122,10 +137,12 @@ void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r) {
   local_table.finish();
 
   // The plant input is affine in v after the pfl: u = u0 + u1 v.
+  // Kept as the pfl wrote them (expanded, they cost the law twice the operations).
   const ex u_of_v = w.plant_inputs[0];
-  const ex u1 = canonical_simplify(u_of_v.diff(vs));
-  if (contains_symbol(u1, v) || u1.is_zero()) throw SpecError(where, "the plant's input is not an invertible affine function of " + symbol_name(v));
-  const ex u0 = tidy(substitute(u_of_v, {{v, ex(0)}}));
+  const ex u1 = u_of_v.diff(vs);
+  if (contains_symbol(canonical_simplify(u1), v) || canonical_simplify(u1).is_zero())
+    throw SpecError(where, "the plant's input is not an invertible affine function of " + symbol_name(v));
+  const ex u0 = substitute(u_of_v, {{v, ex(0)}});
   const ex u_swing = u0 + u1 * v_swing;
   const ex v_blend = weight * (u_local - u0) / u1 + (1 - weight) * v_swing;
   w.substitute_inputs({{v, v_blend}});
@@ -133,6 +150,9 @@ void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r) {
   const ex u_blend = weight * u_local + (1 - weight) * u_swing;
   const IdentityResult same = check_identity(w.plant_inputs[0], u_blend);
   if (!same.holds) throw DerivationError("energy swing-up: the blended input differs from its substitution: " + same.witness);
+  // An angle held at pi/2 would put the constant pi into the code, which holds rationals only.
+  if (u_blend.has(GiNaC::Pi))
+    throw SpecError(where, "the equilibrium holds pi (an angle at pi/2, say): energy_swing_up needs one in rationals");
   w.plant_inputs[0] = u_blend;
   for (const auto& x : p.state) c.d.operating_point[x] = p.equilibrium.at(x);
 

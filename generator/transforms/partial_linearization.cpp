@@ -44,7 +44,7 @@ PartialLinearizationResult partially_linearize(WorkingSystem& w, const PartialLi
     }
     r.drift.push_back(tidy(drift));
   }
-  r.determinant = canonical_simplify(r.decoupling.determinant());
+  r.determinant = canonical_simplify(r.decoupling.determinant()).normal();
   if (r.determinant.is_zero())
     throw std::invalid_argument("partial linearization: the decoupling matrix d(q'')/du is singular everywhere: the inputs "
                                 "cannot set these accelerations");

@@ -136,13 +136,13 @@ TEST(SwingUpSteps, ASpringOnTheCartStaysOutOfThePolesEnergy) {
 }
 
 TEST(SwingUpSteps, TheFurutaPendulumIsRefusedWithItsCentrifugalTerm) {
-  // The shipped Furuta spec with the cart-pole's steps (the arm's angle linearized): the pendulum's
-  // equation holds (Jp + m l^2) sin cos wphi^2, so E' has a part v does not multiply (the README
-  // quotes it).
+  // The shipped Furuta spec with the pendulum's own energy (the default, the arm's angle
+  // linearized): the pendulum's equation holds (Jp + m l^2) sin cos wphi^2, so E' has a part v does
+  // not multiply (the README quotes it; the shipped recipe subtracts the arm-rotation part).
   const fs::path dir = fresh_dir("swing_furuta");
   fs::create_directories(dir / "recipes");
   std::string spec = read_file(fs::path(LAWGEN_EXAMPLES_DIR) / "furuta" / "furuta.toml");
-  const std::string recipes = "recipes = [\"recipes/structure.toml\", \"recipes/lqr.toml\"]";
+  const std::string recipes = "recipes = [\"recipes/structure.toml\", \"recipes/lqr.toml\", \"recipes/swing_up.toml\"]";
   ASSERT_NE(spec.find(recipes), std::string::npos) << "the Furuta spec's recipe list changed";
   spec.replace(spec.find(recipes), recipes.size(), "recipes = [\"recipes/swing_up.toml\"]");
   std::ofstream(dir / "furuta.toml") << spec;
@@ -176,6 +176,19 @@ local = { tau = "0" }
             std::string::npos)
       << r.output;
   fs::remove_all(dir);
+}
+
+// The shipped acrobot and pendubot recipes ask whether the energy swing-up applies, with
+// on_failure = "report": a finding, not an error (exit 0), with the term the input does not
+// multiply; gravity's sin(q1 + q2) couples the links. Release only (the acrobot's term is large).
+TEST(SwingUpStepsSlow, TheAcrobotAndPendubotReportWhyTheEnergySwingUpDoesNotApply) {
+  for (const std::string plant : {"acrobot", "pendubot"}) {
+    const Result r = run_lawgen("check " + (fs::path(LAWGEN_EXAMPLES_DIR) / plant / (plant + ".toml")).string());
+    EXPECT_EQ(r.code, 0) << plant << ": " << r.output;
+    const size_t at = r.output.find("energy swing-up does not apply: E' = beta*v + (");
+    ASSERT_NE(at, std::string::npos) << plant << ": " << r.output;
+    EXPECT_NE(r.output.substr(at, 200000).find("cos(q1 + q2)"), std::string::npos) << plant << ": " << r.output.substr(at, 2000);
+  }
 }
 
 struct Refusal {
