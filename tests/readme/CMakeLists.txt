@@ -1,5 +1,5 @@
 # The README's numbers, recomputed by the shipped lawsim (numbers.tsv): a quoted figure that
-# drifts from what the laws give fails the test.
+# drifts from what the laws give fails the test; and its plant table, from the shipped reports.
 if(TARGET lawsim)
   add_executable(readme_tests test_readme_numbers.cpp)
   target_include_directories(readme_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
@@ -13,3 +13,11 @@ if(TARGET lawsim)
   add_dependencies(readme_tests lawsim)
   lawgen_discover_tests(readme_tests LABELS cli numeric quick)
 endif()
+
+# The README's plant table, recomputed from the shipped derivation reports.
+add_executable(readme_plant_tests test_readme_plants.cpp)
+target_include_directories(readme_plant_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
+target_link_libraries(readme_plant_tests PRIVATE GTest::gtest_main lawgen_warnings)
+target_compile_definitions(readme_plant_tests PRIVATE README_PATH="${PROJECT_SOURCE_DIR}/README.md"
+                           LAWGEN_GENERATED_DIR="${LAWGEN_GENERATED_DIR}")
+lawgen_discover_tests(readme_plant_tests LABELS quick)
