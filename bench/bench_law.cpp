@@ -1,6 +1,7 @@
 // One call of the flat_bs law: lawgen's generated eval against the hand-written law
-// (hand_flat_bs.hpp), in double and float, and against the hand-written law with its gain-only
-// coefficients computed once beforehand (hand_prepared: what issue 12's prepare() would give).
+// (hand_flat_bs.hpp), in double and float, and the generated eval_prepared (its parameter-only
+// part computed once by the generated prepare) against the hand-written law with its gain-only
+// coefficients computed once beforehand (hand_prepared).
 // Built twice (bench/CMakeLists.txt): at -O2 and at -O3 -march=native. The laws are compiled
 // into this file (templates, inlinable), as a user's controller would compile them; the states
 // come from a pool of random ones so that nothing is constant-folded. Before timing, both laws
@@ -71,28 +72,34 @@ void require_agreement() {
   double worst = 0.0;
   for (std::size_t k = 0; k < kPool; ++k) {
     double u_gen[law::kNumInputs], cd_gen[law::kNumCtrlStates], u_hand[law::kNumInputs], cd_hand[law::kNumCtrlStates];
+    double u_prep[law::kNumInputs], cd_prep[law::kNumCtrlStates];
+    std::array<double, law::kNumCoeffs> coeffs;
     law::eval(pool.states[k].data(), pool.ctrls[k].data(), pool.params.data(), u_gen, cd_gen);
+    law::prepare(pool.params.data(), coeffs.data());
+    law::eval_prepared(pool.states[k].data(), pool.ctrls[k].data(), pool.params.data(), coeffs.data(), u_prep, cd_prep);
     hand_flat_bs::eval(pool.states[k].data(), pool.ctrls[k].data(), pool.params.data(), u_hand, cd_hand);
     const auto compare = [&](double a, double b) {
       worst = std::max(worst, std::abs(a - b) / std::max(1.0, std::abs(a)));
     };
-    for (int i = 0; i < law::kNumInputs; ++i) compare(u_gen[i], u_hand[i]);
-    for (int i = 0; i < law::kNumCtrlStates; ++i) compare(cd_gen[i], cd_hand[i]);
+    for (int i = 0; i < law::kNumInputs; ++i) compare(u_gen[i], u_hand[i]), compare(u_prep[i], u_hand[i]);
+    for (int i = 0; i < law::kNumCtrlStates; ++i) compare(cd_gen[i], cd_hand[i]), compare(cd_prep[i], cd_hand[i]);
   }
   if (!(worst <= 1e-12)) {
     std::fprintf(stderr, "bench_law: the hand-written flat_bs differs from the generated one by %g (> 1e-12)\n", worst);
     std::abort();
   }
-  std::printf("agreement: generated and hand-written flat_bs within %.1e (relative) on %zu random states\n", worst,
+  std::printf("agreement: generated (eval and eval_prepared) and hand-written flat_bs within %.1e (relative) on %zu random states\n", worst,
               kPool);
 }
 
-enum class Variant { kGenerated, kHand, kHandPrepared };
+enum class Variant { kGenerated, kGeneratedPrepared, kHand, kHandPrepared };
 
 template <typename Scalar, Variant kVariant>
 void BM_law(benchmark::State& st) {
   const Pool<Scalar> pool = make_pool<Scalar>();
   const hand_flat_bs::Coeffs<Scalar> coeffs = hand_flat_bs::prepare(pool.params.data());
+  std::array<Scalar, law::kNumCoeffs> generated_coeffs;
+  law::prepare(pool.params.data(), generated_coeffs.data());
   Scalar input[law::kNumInputs], ctrl_dot[law::kNumCtrlStates];
   std::size_t k = 0;
   for (auto _ : st) {
@@ -100,6 +107,8 @@ void BM_law(benchmark::State& st) {
     const Scalar* c = pool.ctrls[k].data();
     if constexpr (kVariant == Variant::kGenerated) {
       law::eval(x, c, pool.params.data(), input, ctrl_dot);
+    } else if constexpr (kVariant == Variant::kGeneratedPrepared) {
+      law::eval_prepared(x, c, pool.params.data(), generated_coeffs.data(), input, ctrl_dot);
     } else if constexpr (kVariant == Variant::kHand) {
       hand_flat_bs::eval(x, c, pool.params.data(), input, ctrl_dot);
     } else {
@@ -113,9 +122,11 @@ void BM_law(benchmark::State& st) {
 }
 
 BENCHMARK(BM_law<double, Variant::kGenerated>)->Name("law/generated/double");
+BENCHMARK(BM_law<double, Variant::kGeneratedPrepared>)->Name("law/generated_prepared/double");
 BENCHMARK(BM_law<double, Variant::kHand>)->Name("law/hand/double");
 BENCHMARK(BM_law<double, Variant::kHandPrepared>)->Name("law/hand_prepared/double");
 BENCHMARK(BM_law<float, Variant::kGenerated>)->Name("law/generated/float");
+BENCHMARK(BM_law<float, Variant::kGeneratedPrepared>)->Name("law/generated_prepared/float");
 BENCHMARK(BM_law<float, Variant::kHand>)->Name("law/hand/float");
 BENCHMARK(BM_law<float, Variant::kHandPrepared>)->Name("law/hand_prepared/float");
 
@@ -126,7 +137,7 @@ int main(int argc, char** argv) {
   require_agreement();
   return lawgen_bench::run_with_ratios(argc, argv,
                                        {{"law/generated/double", "law/hand/double"},
-                                        {"law/generated/double", "law/hand_prepared/double"},
+                                        {"law/generated_prepared/double", "law/hand_prepared/double"},
                                         {"law/generated/float", "law/hand/float"},
-                                        {"law/generated/float", "law/hand_prepared/float"}});
+                                        {"law/generated_prepared/float", "law/hand_prepared/float"}});
 }

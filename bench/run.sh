@@ -98,11 +98,12 @@ for binary, label in (("bench_law_O2", "-O2"), ("bench_law_O3_native", "-O3 -mar
     _, m = load(binary)
     for scalar in ("double", "float"):
         gen = seconds(m[f"law/generated/{scalar}"]) * 1e9
+        gen_prep = seconds(m[f"law/generated_prepared/{scalar}"]) * 1e9
         hand = seconds(m[f"law/hand/{scalar}"]) * 1e9
         prep = seconds(m[f"law/hand_prepared/{scalar}"]) * 1e9
-        rows.append((f"one law call, {label}, {scalar}", f"{gen:.1f} ns",
+        rows.append((f"one law call, {label}, {scalar}", f"eval {gen:.1f} ns; eval_prepared {gen_prep:.1f} ns",
                      f"hand-written {hand:.1f} ns; with gains prepared {prep:.1f} ns",
-                     f"{gen / hand:.2f}x / {gen / prep:.2f}x the time"))
+                     f"{gen / hand:.2f}x / {gen_prep / prep:.2f}x the time"))
 
 data, m = load("bench_loop")
 rk4_l, rk4_h = m["rk4/lawgen"], m["rk4/hand"]

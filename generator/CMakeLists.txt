@@ -56,6 +56,7 @@ add_library(lawgen_core STATIC
   emit/c_printer.cpp
   emit/math_printer.cpp
   emit/function_emitter.cpp
+  emit/prepare.cpp
   emit/escape.cpp
   emit/templates.cpp
   emit/output_set.cpp

@@ -9,6 +9,7 @@
 #include "emit/escape.hpp"
 #include "emit/expr_printer.hpp"
 #include "emit/function_emitter.hpp"
+#include "emit/prepare.hpp"
 #include "report/derivation_json.hpp"
 #include "report/derivation_report.hpp"
 #include "spec/errors.hpp"
@@ -392,6 +393,18 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
 
   const FunctionDef eval{"eval", {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}},
                          {{"input", l.output}, {"ctrl_dot", l.ctrl_rhs}}, folded};
+  // eval split in two: what depends on the parameters alone, once per change (emit/prepare.hpp).
+  std::vector<GiNaC::ex> eval_outputs = l.output, per_call = p.state_ex();
+  eval_outputs.insert(eval_outputs.end(), l.ctrl_rhs.begin(), l.ctrl_rhs.end());
+  per_call.insert(per_call.end(), ctrl.begin(), ctrl.end());
+  const PreparedSplit split = split_prepared(eval_outputs, per_call);
+  const FunctionDef prepare{"prepare", {{"params", psyms}}, {{"coeffs", split.values}}, folded};
+  const FunctionDef eval_prepared{
+      "eval_prepared",
+      {{"state", p.state_ex()}, {"ctrl", ctrl}, {"params", psyms}, {"coeffs", split.coefficients}},
+      {{"input", {split.outputs.begin(), split.outputs.begin() + static_cast<std::ptrdiff_t>(l.output.size())}},
+       {"ctrl_dot", {split.outputs.begin() + static_cast<std::ptrdiff_t>(l.output.size()), split.outputs.end()}}},
+      folded};
   std::vector<GiNaC::ex> mon;
   std::vector<std::string> mon_names;
   for (const auto& m : l.monitors) {
@@ -458,6 +471,12 @@ std::string render_law(const Project& project, const Law& l, const TemplateSet& 
                         {"ctrls", index_constants(ctrl_names, "ctrl", "controller state", target, cxx, c)},
                         {"monitor_indices", index_constants(mon_names, "monitor", "monitor", target, cxx, c)},
                         {"eval", function_context(eval, eval_doc, target)},
+                        {"num_coeffs", std::to_string(split.values.size())},
+                        {"prepare", function_context(prepare, {"The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per "
+                                                              "change of params, for eval_prepared."}, target)},
+                        {"eval_prepared", function_context(eval_prepared, {"eval with its parameter-only part read from coeffs (filled by "
+                                                                          "prepare from the same params): the same outputs, fewer "
+                                                                          "operations per call."}, target)},
                         {"monitors", function_context(monitors, mon_doc, target)},
                         {"init", function_context(init_fn, {"The initial state of the law's own states ctrl for these params."}, target)},
                         {"maps", maps}});

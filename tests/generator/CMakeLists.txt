@@ -27,6 +27,8 @@ target_compile_definitions(generator_tests PRIVATE
   LAWGEN_TEMPLATES_DIR="${LAWGEN_TEMPLATES_DIR}"
   LAWGEN_TEST_SPECS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/specs"
   LAWGEN_OP_BUDGETS="${CMAKE_CURRENT_SOURCE_DIR}/op_budgets.txt"
+  LAWGEN_README_PATH="${PROJECT_SOURCE_DIR}/README.md"
+  LAWGEN_EMBEDDING_PATH="${PROJECT_SOURCE_DIR}/docs/embedding.md"
   LAWGEN_BINARY="$<TARGET_FILE:lawgen>")
 add_dependencies(generator_tests lawgen)
 lawgen_discover_tests(generator_tests FILTER "-*Slow.*" LABELS symbolic)

@@ -1,5 +1,5 @@
-// Every generated function against GiNaC's evaluation of the same symbolic expression, at 1000
-// random points each, in double and in float.
+// Every generated function against GiNaC's evaluation of the same symbolic expression (a law's eval also as
+// eval_prepared after prepare), at 1000 random points each, in double and in float.
 //
 // Reference: the expressions lawgen derives from the same spec (the regeneration test makes sure
 // generated/ is what this spec gives), evaluated at 40 significant digits. Error measure per
@@ -17,6 +17,7 @@
 #include <random>
 
 #include "generated_float.hpp"
+#include "generated_prepared.hpp"
 #include "registry.hpp"
 #include "spec/project.hpp"
 #include "symbolic/evaluate.hpp"
@@ -147,6 +148,17 @@ TEST(GeneratedNumeric, LawsMatchGinac) {
       std::vector<float> uf(u.size()), xcdf(xcd.size()), monf(mon.size());
       kLawsF32[k].eval(xf.data(), xcf.data(), pf.data(), uf.data(), xcdf.data());
       kLawsF32[k].monitors(xf.data(), xcf.data(), pf.data(), monf.data());
+      for (size_t i = 0; i < law->output.size(); ++i) worst.add(u[i], uf[i], law->output[i], at);
+      for (size_t i = 0; i < law->ctrl_rhs.size(); ++i) worst.add(xcd[i], xcdf[i], law->ctrl_rhs[i], at);
+      // eval_prepared after prepare: the same outputs, held to the same bounds.
+      const auto& pd = kLawsPrepared<double>[k];
+      const auto& pfl = kLawsPrepared<float>[k];
+      std::vector<double> coeffs(static_cast<size_t>(pd.num_coeffs) + 1);
+      std::vector<float> coeffsf(coeffs.size());
+      pd.prepare(prm.data(), coeffs.data());
+      pfl.prepare(pf.data(), coeffsf.data());
+      pd.eval_prepared(x.data(), xc.data(), prm.data(), coeffs.data(), u.data(), xcd.data());
+      pfl.eval_prepared(xf.data(), xcf.data(), pf.data(), coeffsf.data(), uf.data(), xcdf.data());
       for (size_t i = 0; i < law->output.size(); ++i) worst.add(u[i], uf[i], law->output[i], at);
       for (size_t i = 0; i < law->ctrl_rhs.size(); ++i) worst.add(xcd[i], xcdf[i], law->ctrl_rhs[i], at);
       for (size_t i = 0; i < law->monitors.size(); ++i)

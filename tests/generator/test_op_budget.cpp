@@ -72,4 +72,34 @@ TEST(OpBudget, NoGeneratedFunctionIsBiggerThanItsCeiling) {
   if (HasFailure()) std::printf("The generated functions' counts today:\n%s", table.c_str());
 }
 
+// Taking the parameter-only part out of eval never costs a call more: for every C++ law header,
+// eval_prepared has at most eval's operations. The README and docs/embedding.md quote flat_bs's
+// three counts.
+TEST(OpBudget, EvalPreparedIsNeverBiggerThanEvalAndTheDocsQuoteFlatBs) {
+  const auto counts = shipped_op_counts();
+  int laws = 0;
+  for (const auto& [key, ops] : counts) {
+    const std::string suffix = " eval_prepared";
+    if (key.size() < suffix.size() || key.compare(key.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string header = key.substr(0, key.size() - suffix.size());
+    ASSERT_TRUE(counts.count(header + " eval")) << header;
+    EXPECT_LE(ops, counts.at(header + " eval")) << header;
+    ++laws;
+  }
+  EXPECT_GT(laws, 20);
+  const long eval = counts.at("pvtol/laws/flat_bs.hpp eval"), prepare = counts.at("pvtol/laws/flat_bs.hpp prepare"),
+             prepared = counts.at("pvtol/laws/flat_bs.hpp eval_prepared");
+  const std::string claim = "`eval_prepared` has " + std::to_string(prepared) + " operations per call instead of `eval`'s " +
+                            std::to_string(eval) + " (`prepare`, " + std::to_string(prepare) + " operations, runs once per parameter change)";
+  for (const char* doc : {LAWGEN_README_PATH, LAWGEN_EMBEDDING_PATH}) {
+    std::ifstream in(doc);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string flat;  // line breaks and the indentation after them are one space
+    for (const char c : text.str())
+      if (!((c == ' ' || c == '\n') && !flat.empty() && flat.back() == ' ')) flat += c == '\n' ? ' ' : c;
+    EXPECT_NE(flat.find(claim), std::string::npos) << doc << " should say: " << claim;
+  }
+}
+
 }  // namespace

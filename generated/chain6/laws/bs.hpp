@@ -58,6 +58,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 6;
 inline constexpr int kNumMonitors = 7;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 6;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX1 = 0,
@@ -126,6 +129,57 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp10 = c5*(_tmp0 + _tmp6 + _tmp9 + Scalar(3));
   const Scalar _tmp11 = c5*(c1 + c2 + c3 + c4);
   input[0] = -x1*(_tmp0 + _tmp3 + c6*(c1 + _tmp2 + _tmp4) + Scalar(1)) - x2*(Scalar(3)*c1 + Scalar(2)*c3*_tmp1 + _tmp7 + _tmp4 + c6*(Scalar(2)*c1*c2 + _tmp6 + _tmp3 + _tmp8 + Scalar(3)) + c2) - x3*(Scalar(3)*c1*c2 + Scalar(2)*c3*_tmp5 + _tmp9 + _tmp3 + _tmp8 + c6*(Scalar(3)*c1 + _tmp2 + _tmp7 + _tmp10 + Scalar(2)*c2 + c3) + Scalar(6)) - x4*(Scalar(4)*c1 + _tmp2 + _tmp7 + _tmp10 + c6*(_tmp0 + _tmp6 + _tmp9 + _tmp11 + Scalar(4)) + Scalar(3)*c2 + Scalar(2)*c3 + c4) - x5*(_tmp0 + _tmp6 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + Scalar(5)) - x6*(c1 + c2 + c3 + c4 + c5 + c6);
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 98
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  const Scalar c1 = params[0];
+  const Scalar c2 = params[1];
+  const Scalar c3 = params[2];
+  const Scalar c4 = params[3];
+  const Scalar c5 = params[4];
+  const Scalar c6 = params[5];
+  const Scalar _tmp0 = c1*c2;
+  const Scalar _tmp1 = _tmp0 + Scalar(1);
+  const Scalar _tmp2 = c1 + c2;
+  const Scalar _tmp3 = c3*_tmp2;
+  const Scalar _tmp4 = c4*(_tmp0 + _tmp3 + Scalar(2));
+  const Scalar _tmp5 = c3*_tmp1;
+  const Scalar _tmp6 = c4*(c1 + _tmp5);
+  const Scalar _tmp7 = c5*(_tmp0 + _tmp6 + Scalar(1));
+  const Scalar _tmp8 = c5*(Scalar(2)*c1 + _tmp5 + _tmp4 + c2);
+  const Scalar _tmp9 = c4*(c1 + c2 + c3);
+  const Scalar _tmp10 = c5*(_tmp0 + _tmp3 + _tmp9 + Scalar(3));
+  const Scalar _tmp11 = c5*(c1 + c2 + c3 + c4);
+  coeffs[0] = Scalar(3)*c1 + Scalar(2)*c3*_tmp1 + _tmp4 + _tmp7 + c6*(Scalar(2)*c1*c2 + _tmp3 + _tmp6 + _tmp8 + Scalar(3)) + c2;
+  coeffs[1] = Scalar(3)*c1*c2 + Scalar(2)*c3*_tmp2 + _tmp9 + _tmp6 + _tmp8 + c6*(Scalar(3)*c1 + _tmp5 + _tmp4 + _tmp10 + Scalar(2)*c2 + c3) + Scalar(6);
+  coeffs[2] = Scalar(4)*c1 + _tmp5 + _tmp4 + _tmp10 + c6*(_tmp0 + _tmp3 + _tmp9 + _tmp11 + Scalar(4)) + Scalar(3)*c2 + Scalar(2)*c3 + c4;
+  coeffs[3] = c1 + c2 + c3 + c4 + c5 + c6;
+  coeffs[4] = _tmp0 + _tmp3 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + Scalar(5);
+  coeffs[5] = _tmp0 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + Scalar(1);
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 12
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* /*params*/, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar x1 = state[0];
+  const Scalar x2 = state[1];
+  const Scalar x3 = state[2];
+  const Scalar x4 = state[3];
+  const Scalar x5 = state[4];
+  const Scalar x6 = state[5];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  input[0] = -x1*_k5 - x2*_k0 - x3*_k1 - x4*_k2 - x5*_k4 - x6*_k3;
 }
 
 /// Monitors of chain6.bs, monitor[i] in the order of kMonitorNames.
@@ -208,6 +262,13 @@ extern "C" {
 void lawgen_generated_chain6_bs_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::chain6_bs::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_chain6_bs_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::chain6_bs::prepare<double>(params, coeffs);
+}
+void lawgen_generated_chain6_bs_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::chain6_bs::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_chain6_bs_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::chain6_bs::monitors<double>(state, ctrl, params, monitor);

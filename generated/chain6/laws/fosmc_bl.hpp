@@ -55,6 +55,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 3;
 inline constexpr int kNumMonitors = 1;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 6;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX1 = 0,
@@ -116,6 +119,46 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp3 = lambda*lambda;
   const Scalar _tmp4 = x1*_tmp0 + Scalar(5)*x2*_tmp1 + Scalar(10)*x3*_tmp2 + Scalar(10)*x4*_tmp3 + Scalar(5)*x5*lambda + x6;
   input[0] = -k*_tmp4 - k*fmin(Scalar(1), fmax(Scalar(-1), _tmp4/phi)) - x2*_tmp0 - Scalar(5)*x3*_tmp1 - Scalar(10)*x4*_tmp2 - Scalar(10)*x5*_tmp3 - Scalar(5)*x6*lambda;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 12
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  using std::pow;
+  const Scalar lambda = params[1];
+  const Scalar phi = params[2];
+  coeffs[0] = Scalar(10)*lambda*lambda;
+  coeffs[1] = Scalar(10)*lambda*lambda*lambda;
+  coeffs[2] = Scalar(5)*lambda;
+  coeffs[3] = Scalar(5)*lambda*lambda*lambda*lambda;
+  coeffs[4] = pow(lambda, Scalar(5));
+  coeffs[5] = Scalar(1)/phi;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 27
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  using std::fmax;
+  using std::fmin;
+  const Scalar x1 = state[0];
+  const Scalar x2 = state[1];
+  const Scalar x3 = state[2];
+  const Scalar x4 = state[3];
+  const Scalar x5 = state[4];
+  const Scalar x6 = state[5];
+  const Scalar k = params[0];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _tmp0 = x1*_k4 + x2*_k3 + x3*_k1 + x4*_k0 + x5*_k2 + x6;
+  input[0] = -k*_tmp0 - k*fmin(Scalar(1), fmax(Scalar(-1), _k5*_tmp0)) - x2*_k4 - x3*_k3 - x4*_k1 - x5*_k0 - x6*_k2;
 }
 
 /// Monitors of chain6.fosmc_bl, monitor[i] in the order of kMonitorNames.
@@ -211,6 +254,13 @@ extern "C" {
 void lawgen_generated_chain6_fosmc_bl_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::chain6_fosmc_bl::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_chain6_fosmc_bl_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::chain6_fosmc_bl::prepare<double>(params, coeffs);
+}
+void lawgen_generated_chain6_fosmc_bl_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::chain6_fosmc_bl::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_chain6_fosmc_bl_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::chain6_fosmc_bl::monitors<double>(state, ctrl, params, monitor);

@@ -58,6 +58,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 6;
 inline constexpr int kNumMonitors = 7;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 0;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX1 = 0,
@@ -100,6 +103,27 @@ inline constexpr const char* kMonitorNames[] = { "e1", "e2", "e3", "e4", "e5", "
 /// Total ops: 12
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* /*params*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar x1 = state[0];
+  const Scalar x2 = state[1];
+  const Scalar x3 = state[2];
+  const Scalar x4 = state[3];
+  const Scalar x5 = state[4];
+  const Scalar x6 = state[5];
+  input[0] = -Scalar(325)*x1 - Scalar(150)*x2 - Scalar(123)*x3 - Scalar(56)*x4 - Scalar(22)*x5 - Scalar(6)*x6;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void prepare(const Scalar* /*params*/, Scalar* /*coeffs*/) noexcept {
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 12
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* /*params*/, const Scalar* /*coeffs*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   const Scalar x1 = state[0];
   const Scalar x2 = state[1];
   const Scalar x3 = state[2];
@@ -237,6 +261,13 @@ extern "C" {
 void lawgen_generated_chain6_thesis_bs_printed_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::chain6_thesis_bs_printed::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_chain6_thesis_bs_printed_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::chain6_thesis_bs_printed::prepare<double>(params, coeffs);
+}
+void lawgen_generated_chain6_thesis_bs_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::chain6_thesis_bs_printed::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_chain6_thesis_bs_printed_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::chain6_thesis_bs_printed::monitors<double>(state, ctrl, params, monitor);

@@ -54,6 +54,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 2;
 inline constexpr int kNumMonitors = 1;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 5;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX1 = 0,
@@ -112,6 +115,41 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp3 = lambda*lambda;
   const Scalar _tmp4 = x1*_tmp0 + Scalar(5)*x2*_tmp1 + Scalar(10)*x3*_tmp2 + Scalar(10)*x4*_tmp3 + Scalar(5)*x5*lambda + x6;
   input[0] = -k*_tmp4 - k*Scalar((_tmp4 > Scalar(0)) - (_tmp4 < Scalar(0))) - x2*_tmp0 - Scalar(5)*x3*_tmp1 - Scalar(10)*x4*_tmp2 - Scalar(10)*x5*_tmp3 - Scalar(5)*x6*lambda;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 11
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  using std::pow;
+  const Scalar lambda = params[1];
+  coeffs[0] = Scalar(10)*lambda*lambda;
+  coeffs[1] = Scalar(10)*lambda*lambda*lambda;
+  coeffs[2] = Scalar(5)*lambda;
+  coeffs[3] = Scalar(5)*lambda*lambda*lambda*lambda;
+  coeffs[4] = pow(lambda, Scalar(5));
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 27
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar x1 = state[0];
+  const Scalar x2 = state[1];
+  const Scalar x3 = state[2];
+  const Scalar x4 = state[3];
+  const Scalar x5 = state[4];
+  const Scalar x6 = state[5];
+  const Scalar k = params[0];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _tmp0 = x1*_k4 + x2*_k3 + x3*_k1 + x4*_k0 + x5*_k2 + x6;
+  input[0] = -k*_tmp0 - k*Scalar((_tmp0 > Scalar(0)) - (_tmp0 < Scalar(0))) - x2*_k4 - x3*_k3 - x4*_k1 - x5*_k0 - x6*_k2;
 }
 
 /// Monitors of chain6.thesis_fosmc_derived, monitor[i] in the order of kMonitorNames.
@@ -206,6 +244,13 @@ extern "C" {
 void lawgen_generated_chain6_thesis_fosmc_derived_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::chain6_thesis_fosmc_derived::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_chain6_thesis_fosmc_derived_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::chain6_thesis_fosmc_derived::prepare<double>(params, coeffs);
+}
+void lawgen_generated_chain6_thesis_fosmc_derived_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::chain6_thesis_fosmc_derived::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_chain6_thesis_fosmc_derived_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::chain6_thesis_fosmc_derived::monitors<double>(state, ctrl, params, monitor);

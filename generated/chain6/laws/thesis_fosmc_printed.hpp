@@ -54,6 +54,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 2;
 inline constexpr int kNumMonitors = 1;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 0;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX1 = 0,
@@ -86,6 +89,29 @@ inline constexpr const char* kMonitorNames[] = { "smc" };
 /// Total ops: 25
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar x1 = state[0];
+  const Scalar x2 = state[1];
+  const Scalar x3 = state[2];
+  const Scalar x4 = state[3];
+  const Scalar x5 = state[4];
+  const Scalar x6 = state[5];
+  const Scalar k = params[0];
+  const Scalar _tmp0 = x1 + Scalar(5)*x2 + Scalar(10)*x3 + Scalar(10)*x4 + Scalar(5)*x5 + x6;
+  input[0] = -k*_tmp0 - k*Scalar((_tmp0 > Scalar(0)) - (_tmp0 < Scalar(0))) - x2 - Scalar(5)*x3 - Scalar(10)*x4 - Scalar(10)*x5 - Scalar(5)*x6;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void prepare(const Scalar* /*params*/, Scalar* /*coeffs*/) noexcept {
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 25
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* /*coeffs*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   const Scalar x1 = state[0];
   const Scalar x2 = state[1];
   const Scalar x3 = state[2];
@@ -189,6 +215,13 @@ extern "C" {
 void lawgen_generated_chain6_thesis_fosmc_printed_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::chain6_thesis_fosmc_printed::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_chain6_thesis_fosmc_printed_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::chain6_thesis_fosmc_printed::prepare<double>(params, coeffs);
+}
+void lawgen_generated_chain6_thesis_fosmc_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::chain6_thesis_fosmc_printed::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_chain6_thesis_fosmc_printed_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::chain6_thesis_fosmc_printed::monitors<double>(state, ctrl, params, monitor);

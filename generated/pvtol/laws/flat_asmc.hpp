@@ -62,6 +62,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 3;
 inline constexpr int kNumParams = 9;
 inline constexpr int kNumMonitors = 2;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 3;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -158,6 +161,63 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   ctrl_dot[2] = -gamma*(ubar*_tmp2*_tmp7 + ubar*_tmp4*_tmp13);
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 5
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  const Scalar lambda = params[4];
+  coeffs[0] = Scalar(3)*lambda;
+  coeffs[1] = Scalar(3)*lambda*lambda;
+  coeffs[2] = lambda*lambda*lambda;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 109
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* ctrl, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* ctrl_dot) noexcept {
+  using std::copysign;
+  using std::cos;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar ubar = ctrl[0];
+  const Scalar ubard = ctrl[1];
+  const Scalar b_hat = ctrl[2];
+  const Scalar g = params[2];
+  const Scalar eps = params[3];
+  const Scalar k = params[5];
+  const Scalar q = params[6];
+  const Scalar gamma = params[7];
+  const Scalar delta = params[8];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _tmp0 = omega*omega;
+  const Scalar _tmp1 = Scalar(1)/(ubar + delta*copysign(Scalar(1), ubar));
+  const Scalar _tmp2 = cos(theta);
+  const Scalar _tmp3 = sin(theta);
+  const Scalar _tmp4 = vx - omega*eps*_tmp2;
+  const Scalar _tmp5 = _k2*(x - eps*_tmp3) + _k1*_tmp4 - ubard*_tmp3 - ubar*_k0*_tmp3 - omega*ubar*_tmp2;
+  const Scalar _tmp6 = q*_tmp5 + k*Scalar((_tmp5 > Scalar(0)) - (_tmp5 < Scalar(0))) + _k2*_tmp4 - Scalar(2)*omega*ubard*_tmp2 - ubar*b_hat*_tmp2 - ubar*_k1*_tmp3 + ubar*_tmp0*_tmp3 - _k0*(ubard*_tmp3 + omega*ubar*_tmp2);
+  const Scalar _tmp7 = vy - omega*eps*_tmp3;
+  const Scalar _tmp8 = ubard*_tmp2;
+  const Scalar _tmp9 = -omega*ubar*_tmp3;
+  const Scalar _tmp10 = ubar*_tmp2 - g;
+  const Scalar _tmp11 = _k2*(y + eps*(_tmp2 - Scalar(1))) + _k1*_tmp7 + _tmp8 + _tmp9 + _k0*_tmp10;
+  const Scalar _tmp12 = q*_tmp11 + k*Scalar((_tmp11 > Scalar(0)) - (_tmp11 < Scalar(0))) + _k2*_tmp7 - ubar*b_hat*_tmp3 - Scalar(2)*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k1*_tmp10 + _k0*(_tmp8 + _tmp9);
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp6 + _tmp1*_tmp3*_tmp12;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp6 - _tmp2*_tmp12;
+  ctrl_dot[2] = -gamma*(ubar*_tmp2*_tmp5 + ubar*_tmp3*_tmp11);
+}
+
 /// Monitors of pvtol.flat_asmc, monitor[i] in the order of kMonitorNames.
 ///
 /// Total ops: 43
@@ -222,6 +282,13 @@ extern "C" {
 void lawgen_generated_pvtol_flat_asmc_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pvtol_flat_asmc::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_flat_asmc_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pvtol_flat_asmc::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pvtol_flat_asmc_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_flat_asmc::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pvtol_flat_asmc_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pvtol_flat_asmc::monitors<double>(state, ctrl, params, monitor);

@@ -66,6 +66,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 2;
 inline constexpr int kNumParams = 13;
 inline constexpr int kNumMonitors = 10;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 8;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -170,6 +173,74 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   ctrl_dot[1] = _tmp3*_tmp7 - _tmp2*_tmp11;
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 50
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  const Scalar c1 = params[4];
+  const Scalar c2 = params[5];
+  const Scalar c3 = params[6];
+  const Scalar c4 = params[7];
+  const Scalar d1 = params[8];
+  const Scalar d2 = params[9];
+  const Scalar d3 = params[10];
+  const Scalar d4 = params[11];
+  const Scalar _tmp0 = c1*c2;
+  const Scalar _tmp1 = c3*(_tmp0 + Scalar(1));
+  const Scalar _tmp2 = c3*(c1 + c2);
+  const Scalar _tmp3 = d1*d2;
+  const Scalar _tmp4 = d3*(_tmp3 + Scalar(1));
+  const Scalar _tmp5 = d3*(d1 + d2);
+  coeffs[0] = Scalar(2)*c1 + _tmp1 + c4*(_tmp0 + _tmp2 + Scalar(2)) + c2;
+  coeffs[1] = Scalar(2)*d1 + _tmp4 + d4*(_tmp3 + _tmp5 + Scalar(2)) + d2;
+  coeffs[2] = c1 + c2 + c3 + c4;
+  coeffs[3] = _tmp0 + _tmp2 + c4*(c1 + c2 + c3) + Scalar(3);
+  coeffs[4] = _tmp0 + c4*(c1 + _tmp1) + Scalar(1);
+  coeffs[5] = d1 + d2 + d3 + d4;
+  coeffs[6] = _tmp3 + _tmp5 + d4*(d1 + d2 + d3) + Scalar(3);
+  coeffs[7] = _tmp3 + d4*(d1 + _tmp4) + Scalar(1);
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 67
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* ctrl, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* ctrl_dot) noexcept {
+  using std::copysign;
+  using std::cos;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar ubar = ctrl[0];
+  const Scalar ubard = ctrl[1];
+  const Scalar g = params[2];
+  const Scalar eps = params[3];
+  const Scalar delta = params[12];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _k6 = coeffs[6];
+  const Scalar _k7 = coeffs[7];
+  const Scalar _tmp0 = omega*omega;
+  const Scalar _tmp1 = Scalar(1)/(ubar + delta*copysign(Scalar(1), ubar));
+  const Scalar _tmp2 = cos(theta);
+  const Scalar _tmp3 = sin(theta);
+  const Scalar _tmp4 = _k4*(x - eps*_tmp3) + _k0*(vx - omega*eps*_tmp2) - Scalar(2)*omega*ubard*_tmp2 - ubar*_k3*_tmp3 + ubar*_tmp0*_tmp3 - _k2*(ubard*_tmp3 + omega*ubar*_tmp2);
+  const Scalar _tmp5 = _k7*(y + eps*(_tmp2 - Scalar(1))) + _k1*(vy - omega*eps*_tmp3) - Scalar(2)*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k6*(ubar*_tmp2 - g) + _k5*(ubard*_tmp2 - omega*ubar*_tmp3);
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp4 + _tmp1*_tmp3*_tmp5;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp4 - _tmp2*_tmp5;
+}
+
 /// Monitors of pvtol.flat_bs, monitor[i] in the order of kMonitorNames.
 ///   e1 = -eps*sin(theta) + x
 ///   e2 = -c1*(eps*sin(theta) - x) - eps*omega*cos(theta) + vx
@@ -272,6 +343,13 @@ extern "C" {
 void lawgen_generated_pvtol_flat_bs_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pvtol_flat_bs::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_flat_bs_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pvtol_flat_bs::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pvtol_flat_bs_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_flat_bs::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pvtol_flat_bs_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pvtol_flat_bs::monitors<double>(state, ctrl, params, monitor);

@@ -59,6 +59,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 7;
 inline constexpr int kNumMonitors = 1;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 6;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -137,6 +140,56 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   input[1] = -k*_tmp9 - k*fmin(Scalar(1), fmax(Scalar(-1), _tmp9/phi)) - _tmp3*_tmp5 - Scalar(5)*_tmp4*_tmp2 - Scalar(10)*_tmp6*_tmp8 - Scalar(10)*theta*_tmp7 - Scalar(5)*omega*lambda;
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 12
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  using std::pow;
+  const Scalar lambda = params[5];
+  const Scalar phi = params[6];
+  coeffs[0] = Scalar(10)*lambda*lambda;
+  coeffs[1] = Scalar(10)*lambda*lambda*lambda;
+  coeffs[2] = Scalar(5)*lambda;
+  coeffs[3] = Scalar(5)*lambda*lambda*lambda*lambda;
+  coeffs[4] = pow(lambda, Scalar(5));
+  coeffs[5] = Scalar(1)/phi;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 48
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  using std::cos;
+  using std::fmax;
+  using std::fmin;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar g = params[2];
+  const Scalar eps = params[3];
+  const Scalar k = params[4];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _tmp0 = sin(theta);
+  const Scalar _tmp1 = cos(theta);
+  const Scalar _tmp2 = y + eps*(_tmp1 - Scalar(1));
+  const Scalar _tmp3 = vx - omega*eps*_tmp1;
+  const Scalar _tmp4 = vy - omega*eps*_tmp0;
+  const Scalar _tmp5 = _k4*(x - eps*_tmp0) + _k3*_tmp3 + _k1*_tmp2 + _k0*_tmp4 + theta*_k2 + omega;
+  input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
+  input[1] = -k*_tmp5 - k*fmin(Scalar(1), fmax(Scalar(-1), _k5*_tmp5)) - _k4*_tmp3 - _k3*_tmp2 - _k1*_tmp4 - theta*_k0 - omega*_k2;
+}
+
 /// Monitors of pvtol.fosmc_bl, monitor[i] in the order of kMonitorNames.
 ///
 /// Total ops: 34
@@ -190,6 +243,13 @@ extern "C" {
 void lawgen_generated_pvtol_fosmc_bl_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pvtol_fosmc_bl::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_fosmc_bl_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pvtol_fosmc_bl::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pvtol_fosmc_bl_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_fosmc_bl::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pvtol_fosmc_bl_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pvtol_fosmc_bl::monitors<double>(state, ctrl, params, monitor);

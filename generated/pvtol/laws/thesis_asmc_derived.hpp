@@ -61,6 +61,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 3;
 inline constexpr int kNumParams = 8;
 inline constexpr int kNumMonitors = 2;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 7;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -158,6 +161,67 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   ctrl_dot[2] = k2*(k*_tmp9 + k*_tmp10 + vx*_tmp4 + Scalar(5)*y*_tmp5 + y*_tmp3*_tmp1 + Scalar(10)*vy*_tmp6 + Scalar(10)*_tmp7*_tmp8 + g*_tmp3*_tmp0 + _tmp3*_tmp0*_tmp8 + Scalar(5)*lambda*_tmp11 - k1*_tmp12 - k1*Scalar((_tmp12 > Scalar(0)) - (_tmp12 < Scalar(0))) - vd) - v*lambda - vd;
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 13
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  using std::pow;
+  const Scalar g = params[2];
+  const Scalar eps = params[3];
+  const Scalar lambda = params[7];
+  const Scalar _tmp0 = Scalar(1)/eps;
+  coeffs[0] = Scalar(10)*lambda*lambda;
+  coeffs[1] = Scalar(10)*lambda*lambda*lambda;
+  coeffs[2] = Scalar(5)*lambda;
+  coeffs[3] = Scalar(5)*lambda*lambda*lambda*lambda;
+  coeffs[4] = _tmp0;
+  coeffs[5] = g*_tmp0;
+  coeffs[6] = pow(lambda, Scalar(5));
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 85
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* ctrl, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* ctrl_dot) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar v = ctrl[0];
+  const Scalar vd = ctrl[1];
+  const Scalar g = params[2];
+  const Scalar k = params[4];
+  const Scalar k1 = params[5];
+  const Scalar k2 = params[6];
+  const Scalar lambda = params[7];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _k6 = coeffs[6];
+  const Scalar _tmp0 = sin(theta);
+  const Scalar _tmp1 = cos(theta);
+  const Scalar _tmp2 = theta + v + g;
+  const Scalar _tmp3 = theta + v;
+  const Scalar _tmp4 = x*_k6 + vx*_k3 + y*_k1 + vy*_k0 + _k2*_tmp3 + omega + vd;
+  const Scalar _tmp5 = Scalar((_tmp4 > Scalar(0)) - (_tmp4 < Scalar(0)));
+  const Scalar _tmp6 = omega + vd;
+  const Scalar _tmp7 = v*lambda + vd;
+  input[0] = -y*_tmp0 + _tmp1*_tmp2;
+  input[1] = _k4*(y*_tmp1 + _tmp0*_tmp2);
+  ctrl_dot[0] = vd;
+  ctrl_dot[1] = -k*_tmp4 - k*_tmp5 - vx*_k6 - y*_k3 - y*_k4*_tmp1 - vy*_k1 - _k5*_tmp0 - _k0*_tmp3 - _k4*_tmp0*_tmp3 - _k2*_tmp6;
+  ctrl_dot[2] = k2*(k*_tmp4 + k*_tmp5 + vx*_k6 + y*_k3 + y*_k4*_tmp1 + vy*_k1 + _k5*_tmp0 + _k0*_tmp3 + _k4*_tmp0*_tmp3 + _k2*_tmp6 - k1*_tmp7 - k1*Scalar((_tmp7 > Scalar(0)) - (_tmp7 < Scalar(0))) - vd) - v*lambda - vd;
+}
+
 /// Monitors of pvtol.thesis_asmc_derived, monitor[i] in the order of kMonitorNames.
 ///   s1 = 5*vx*lambda^4 + 10*vy*lambda^2 + 10*y*lambda^3 + x*lambda^5 + 5*lambda*(theta + v) + omega + vd
 ///   s2 = lambda*v + vd
@@ -215,6 +279,13 @@ extern "C" {
 void lawgen_generated_pvtol_thesis_asmc_derived_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pvtol_thesis_asmc_derived::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_thesis_asmc_derived_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pvtol_thesis_asmc_derived::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pvtol_thesis_asmc_derived_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_thesis_asmc_derived::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pvtol_thesis_asmc_derived_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pvtol_thesis_asmc_derived::monitors<double>(state, ctrl, params, monitor);

@@ -61,6 +61,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 3;
 inline constexpr int kNumParams = 8;
 inline constexpr int kNumMonitors = 0;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 6;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -136,6 +139,63 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   ctrl_dot[2] = k2*(k*_tmp6 + k*_tmp7 + vx + Scalar(5)*y + _tmp5 + Scalar(10)*vy + Scalar(10)*theta + Scalar(5)*omega + Scalar(10)*v - k1*_tmp8 - k1*Scalar((_tmp8 > Scalar(0)) - (_tmp8 < Scalar(0))) + Scalar(4)*vd) - v*lambda - vd;
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 12
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  using std::pow;
+  const Scalar eps = params[3];
+  const Scalar lambda = params[7];
+  coeffs[0] = Scalar(10)*lambda*lambda;
+  coeffs[1] = Scalar(10)*lambda*lambda*lambda;
+  coeffs[2] = Scalar(5)*lambda;
+  coeffs[3] = Scalar(5)*lambda*lambda*lambda*lambda;
+  coeffs[4] = Scalar(1)/eps;
+  coeffs[5] = pow(lambda, Scalar(5));
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 76
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* ctrl, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* ctrl_dot) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar v = ctrl[0];
+  const Scalar vd = ctrl[1];
+  const Scalar g = params[2];
+  const Scalar k = params[4];
+  const Scalar k1 = params[5];
+  const Scalar k2 = params[6];
+  const Scalar lambda = params[7];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _tmp0 = sin(theta);
+  const Scalar _tmp1 = cos(theta);
+  const Scalar _tmp2 = theta + v + g;
+  const Scalar _tmp3 = y*_tmp1 + _tmp0*_tmp2;
+  const Scalar _tmp4 = _k4*_tmp3;
+  const Scalar _tmp5 = x*_k5 + vx*_k3 + y*_k1 + vy*_k0 + _k2*(theta + v) + omega + vd;
+  const Scalar _tmp6 = Scalar((_tmp5 > Scalar(0)) - (_tmp5 < Scalar(0)));
+  const Scalar _tmp7 = v*lambda + vd;
+  input[0] = -y*_tmp0 + _tmp1*_tmp2;
+  input[1] = _tmp4;
+  ctrl_dot[0] = vd;
+  ctrl_dot[1] = -k*_tmp5 - k*_tmp6 - vx - Scalar(5)*y - _k4*_tmp3 - Scalar(10)*vy - Scalar(10)*theta - Scalar(5)*omega - Scalar(10)*v - Scalar(5)*vd;
+  ctrl_dot[2] = k2*(k*_tmp5 + k*_tmp6 + vx + Scalar(5)*y + _tmp4 + Scalar(10)*vy + Scalar(10)*theta + Scalar(5)*omega + Scalar(10)*v - k1*_tmp7 - k1*Scalar((_tmp7 > Scalar(0)) - (_tmp7 < Scalar(0))) + Scalar(4)*vd) - v*lambda - vd;
+}
+
 /// Monitors of pvtol.thesis_asmc_printed, monitor[i] in the order of kMonitorNames.
 ///
 /// Total ops: 0
@@ -179,6 +239,13 @@ extern "C" {
 void lawgen_generated_pvtol_thesis_asmc_printed_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pvtol_thesis_asmc_printed::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_thesis_asmc_printed_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pvtol_thesis_asmc_printed::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pvtol_thesis_asmc_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_thesis_asmc_printed::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pvtol_thesis_asmc_printed_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pvtol_thesis_asmc_printed::monitors<double>(state, ctrl, params, monitor);

@@ -62,6 +62,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 10;
 inline constexpr int kNumMonitors = 7;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 6;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -152,6 +155,65 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp14 = c5*(c1 + c2 + c3 + c4);
   input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
   input[1] = -(x - eps*_tmp0)*(_tmp3 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + Scalar(1)) - (vx - omega*eps*_tmp1)*(Scalar(3)*c1 + Scalar(2)*c3*_tmp4 + _tmp10 + _tmp7 + c6*(Scalar(2)*c1*c2 + _tmp9 + _tmp6 + _tmp11 + Scalar(3)) + c2) - _tmp2*(Scalar(3)*c1*c2 + Scalar(2)*c3*_tmp8 + _tmp12 + _tmp6 + _tmp11 + c6*(Scalar(3)*c1 + _tmp5 + _tmp10 + _tmp13 + Scalar(2)*c2 + c3) + Scalar(6)) - (vy - omega*eps*_tmp0)*(Scalar(4)*c1 + _tmp5 + _tmp10 + _tmp13 + c6*(_tmp3 + _tmp9 + _tmp12 + _tmp14 + Scalar(4)) + Scalar(3)*c2 + Scalar(2)*c3 + c4) - theta*(_tmp3 + _tmp9 + _tmp12 + _tmp14 + c6*(c1 + c2 + c3 + c4 + c5) + Scalar(5)) - omega*(c1 + c2 + c3 + c4 + c5 + c6);
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 98
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  const Scalar c1 = params[4];
+  const Scalar c2 = params[5];
+  const Scalar c3 = params[6];
+  const Scalar c4 = params[7];
+  const Scalar c5 = params[8];
+  const Scalar c6 = params[9];
+  const Scalar _tmp0 = c1*c2;
+  const Scalar _tmp1 = _tmp0 + Scalar(1);
+  const Scalar _tmp2 = c1 + c2;
+  const Scalar _tmp3 = c3*_tmp2;
+  const Scalar _tmp4 = c4*(_tmp0 + _tmp3 + Scalar(2));
+  const Scalar _tmp5 = c3*_tmp1;
+  const Scalar _tmp6 = c4*(c1 + _tmp5);
+  const Scalar _tmp7 = c5*(_tmp0 + _tmp6 + Scalar(1));
+  const Scalar _tmp8 = c5*(Scalar(2)*c1 + _tmp5 + _tmp4 + c2);
+  const Scalar _tmp9 = c4*(c1 + c2 + c3);
+  const Scalar _tmp10 = c5*(_tmp0 + _tmp3 + _tmp9 + Scalar(3));
+  const Scalar _tmp11 = c5*(c1 + c2 + c3 + c4);
+  coeffs[0] = Scalar(3)*c1 + Scalar(2)*c3*_tmp1 + _tmp4 + _tmp7 + c6*(Scalar(2)*c1*c2 + _tmp3 + _tmp6 + _tmp8 + Scalar(3)) + c2;
+  coeffs[1] = Scalar(3)*c1*c2 + Scalar(2)*c3*_tmp2 + _tmp9 + _tmp6 + _tmp8 + c6*(Scalar(3)*c1 + _tmp5 + _tmp4 + _tmp10 + Scalar(2)*c2 + c3) + Scalar(6);
+  coeffs[2] = Scalar(4)*c1 + _tmp5 + _tmp4 + _tmp10 + c6*(_tmp0 + _tmp3 + _tmp9 + _tmp11 + Scalar(4)) + Scalar(3)*c2 + Scalar(2)*c3 + c4;
+  coeffs[3] = c1 + c2 + c3 + c4 + c5 + c6;
+  coeffs[4] = _tmp0 + _tmp3 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + Scalar(5);
+  coeffs[5] = _tmp0 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + Scalar(1);
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 33
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar g = params[2];
+  const Scalar eps = params[3];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _tmp0 = sin(theta);
+  const Scalar _tmp1 = cos(theta);
+  const Scalar _tmp2 = y + eps*(_tmp1 - Scalar(1));
+  input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
+  input[1] = -_k5*(x - eps*_tmp0) - _k0*(vx - omega*eps*_tmp1) - _k1*_tmp2 - _k2*(vy - omega*eps*_tmp0) - theta*_k4 - omega*_k3;
 }
 
 /// Monitors of pvtol.thesis_bs_derived, monitor[i] in the order of kMonitorNames.
@@ -248,6 +310,13 @@ extern "C" {
 void lawgen_generated_pvtol_thesis_bs_derived_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pvtol_thesis_bs_derived::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_thesis_bs_derived_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pvtol_thesis_bs_derived::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pvtol_thesis_bs_derived_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_thesis_bs_derived::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pvtol_thesis_bs_derived_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pvtol_thesis_bs_derived::monitors<double>(state, ctrl, params, monitor);

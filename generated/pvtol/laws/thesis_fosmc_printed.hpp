@@ -58,6 +58,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 6;
 inline constexpr int kNumMonitors = 0;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 2;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -110,6 +113,42 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   input[1] = -k*_tmp3 - k*Scalar((_tmp3 > Scalar(0)) - (_tmp3 < Scalar(0))) - vx - Scalar(5)*y - Scalar(10)*vy - Scalar(10)*theta + Scalar(10)*omega*eps*_tmp0 + omega*eps*_tmp1 - Scalar(5)*eps*_tmp2 - Scalar(5)*omega;
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 2
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  const Scalar eps = params[3];
+  coeffs[0] = Scalar(10)*eps;
+  coeffs[1] = Scalar(5)*eps;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 56
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar g = params[2];
+  const Scalar eps = params[3];
+  const Scalar k = params[4];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _tmp0 = sin(theta);
+  const Scalar _tmp1 = cos(theta);
+  const Scalar _tmp2 = _tmp1 - g;
+  const Scalar _tmp3 = x + Scalar(5)*vx + Scalar(10)*y + Scalar(10)*vy + Scalar(5)*theta - eps*_tmp0 - omega*_k0*_tmp0 - omega*_k1*_tmp1 + _k0*_tmp2 + omega;
+  input[0] = -_tmp0*(y + eps*_tmp2) + theta*_tmp1 + _tmp1 + eps*omega*omega;
+  input[1] = -k*_tmp3 - k*Scalar((_tmp3 > Scalar(0)) - (_tmp3 < Scalar(0))) - vx - Scalar(5)*y - Scalar(10)*vy - Scalar(10)*theta + omega*eps*_tmp1 + omega*_k0*_tmp0 - _k1*_tmp2 - Scalar(5)*omega;
+}
+
 /// Monitors of pvtol.thesis_fosmc_printed, monitor[i] in the order of kMonitorNames.
 ///
 /// Total ops: 0
@@ -148,6 +187,13 @@ extern "C" {
 void lawgen_generated_pvtol_thesis_fosmc_printed_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pvtol_thesis_fosmc_printed::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pvtol_thesis_fosmc_printed_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pvtol_thesis_fosmc_printed::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pvtol_thesis_fosmc_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pvtol_thesis_fosmc_printed::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pvtol_thesis_fosmc_printed_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pvtol_thesis_fosmc_printed::monitors<double>(state, ctrl, params, monitor);

@@ -61,6 +61,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 9;
 inline constexpr int kNumMonitors = 0;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 0;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateR = 0,
@@ -95,6 +98,29 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 /// Total ops: 8
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar r = state[0];
+  const Scalar vr = state[1];
+  const Scalar theta = state[2];
+  const Scalar omega = state[3];
+  const Scalar k_tau_r = params[5];
+  const Scalar k_tau_vr = params[6];
+  const Scalar k_tau_theta = params[7];
+  const Scalar k_tau_omega = params[8];
+  input[0] = -r*k_tau_r - vr*k_tau_vr - theta*k_tau_theta - omega*k_tau_omega;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void prepare(const Scalar* /*params*/, Scalar* /*coeffs*/) noexcept {
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 8
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* /*coeffs*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   const Scalar r = state[0];
   const Scalar vr = state[1];
   const Scalar theta = state[2];
@@ -147,6 +173,13 @@ extern "C" {
 void lawgen_generated_ball_beam_lqr_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::ball_beam_lqr::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_ball_beam_lqr_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::ball_beam_lqr::prepare<double>(params, coeffs);
+}
+void lawgen_generated_ball_beam_lqr_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::ball_beam_lqr::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_ball_beam_lqr_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::ball_beam_lqr::monitors<double>(state, ctrl, params, monitor);

@@ -60,7 +60,9 @@ enum {
   LAWGEN_GENERATED_CHAIN6_FOSMC_BL_NUM_INPUTS = 1,
   LAWGEN_GENERATED_CHAIN6_FOSMC_BL_NUM_CTRL_STATES = 0,
   LAWGEN_GENERATED_CHAIN6_FOSMC_BL_NUM_PARAMS = 3,
-  LAWGEN_GENERATED_CHAIN6_FOSMC_BL_NUM_MONITORS = 1
+  LAWGEN_GENERATED_CHAIN6_FOSMC_BL_NUM_MONITORS = 1,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_CHAIN6_FOSMC_BL_NUM_COEFFS = 6
 };
 enum {
   LAWGEN_GENERATED_CHAIN6_FOSMC_BL_STATE_X1 = 0,
@@ -154,6 +156,72 @@ LAWGEN_GENERATED_C_API void lawgen_generated_chain6_fosmc_bl_evalf(const float* 
   const float _tmp3 = lambda*lambda;
   const float _tmp4 = x1*_tmp0 + 5.0f*x2*_tmp1 + 10.0f*x3*_tmp2 + 10.0f*x4*_tmp3 + 5.0f*x5*lambda + x6;
   input[0] = -k*_tmp4 - k*fminf(1.0f, fmaxf((-1.0f), _tmp4/phi)) - x2*_tmp0 - 5.0f*x3*_tmp1 - 10.0f*x4*_tmp2 - 10.0f*x5*_tmp3 - 5.0f*x6*lambda;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 12. lawgen_generated_chain6_fosmc_bl_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_fosmc_bl_prepare(const double* params, double* coeffs) {
+  const double lambda = params[1];
+  const double phi = params[2];
+  coeffs[0] = 10.0*lambda*lambda;
+  coeffs[1] = 10.0*lambda*lambda*lambda;
+  coeffs[2] = 5.0*lambda;
+  coeffs[3] = 5.0*lambda*lambda*lambda*lambda;
+  coeffs[4] = pow(lambda, 5.0);
+  coeffs[5] = 1.0/phi;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_fosmc_bl_preparef(const float* params, float* coeffs) {
+  const float lambda = params[1];
+  const float phi = params[2];
+  coeffs[0] = 10.0f*lambda*lambda;
+  coeffs[1] = 10.0f*lambda*lambda*lambda;
+  coeffs[2] = 5.0f*lambda;
+  coeffs[3] = 5.0f*lambda*lambda*lambda*lambda;
+  coeffs[4] = powf(lambda, 5.0f);
+  coeffs[5] = 1.0f/phi;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 27. lawgen_generated_chain6_fosmc_bl_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_fosmc_bl_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const double x1 = state[0];
+  const double x2 = state[1];
+  const double x3 = state[2];
+  const double x4 = state[3];
+  const double x5 = state[4];
+  const double x6 = state[5];
+  const double k = params[0];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _k4 = coeffs[4];
+  const double _k5 = coeffs[5];
+  const double _tmp0 = x1*_k4 + x2*_k3 + x3*_k1 + x4*_k0 + x5*_k2 + x6;
+  input[0] = -k*_tmp0 - k*fmin(1.0, fmax((-1.0), _k5*_tmp0)) - x2*_k4 - x3*_k3 - x4*_k1 - x5*_k0 - x6*_k2;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_fosmc_bl_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const float x1 = state[0];
+  const float x2 = state[1];
+  const float x3 = state[2];
+  const float x4 = state[3];
+  const float x5 = state[4];
+  const float x6 = state[5];
+  const float k = params[0];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _k4 = coeffs[4];
+  const float _k5 = coeffs[5];
+  const float _tmp0 = x1*_k4 + x2*_k3 + x3*_k1 + x4*_k0 + x5*_k2 + x6;
+  input[0] = -k*_tmp0 - k*fminf(1.0f, fmaxf((-1.0f), _k5*_tmp0)) - x2*_k4 - x3*_k3 - x4*_k1 - x5*_k0 - x6*_k2;
 }
 
 /// Monitors of chain6.fosmc_bl, monitor[i] in the order of LAWGEN_GENERATED_CHAIN6_FOSMC_BL_MONITOR_NAMES.

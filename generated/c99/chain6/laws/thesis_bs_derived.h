@@ -63,7 +63,9 @@ enum {
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_NUM_INPUTS = 1,
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_NUM_CTRL_STATES = 0,
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_NUM_PARAMS = 6,
-  LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_NUM_MONITORS = 7
+  LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_NUM_MONITORS = 7,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_NUM_COEFFS = 6
 };
 enum {
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_STATE_X1 = 0,
@@ -192,6 +194,102 @@ LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_derived_evalf(cons
   const float _tmp10 = c5*(_tmp0 + _tmp6 + _tmp9 + 3.0f);
   const float _tmp11 = c5*(c1 + c2 + c3 + c4);
   input[0] = -x1*(_tmp0 + _tmp3 + c6*(c1 + _tmp2 + _tmp4) + 1.0f) - x2*(3.0f*c1 + 2.0f*c3*_tmp1 + _tmp7 + _tmp4 + c6*(2.0f*c1*c2 + _tmp6 + _tmp3 + _tmp8 + 3.0f) + c2) - x3*(3.0f*c1*c2 + 2.0f*c3*_tmp5 + _tmp9 + _tmp3 + _tmp8 + c6*(3.0f*c1 + _tmp2 + _tmp7 + _tmp10 + 2.0f*c2 + c3) + 6.0f) - x4*(4.0f*c1 + _tmp2 + _tmp7 + _tmp10 + c6*(_tmp0 + _tmp6 + _tmp9 + _tmp11 + 4.0f) + 3.0f*c2 + 2.0f*c3 + c4) - x5*(_tmp0 + _tmp6 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + 5.0f) - x6*(c1 + c2 + c3 + c4 + c5 + c6);
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 98. lawgen_generated_chain6_thesis_bs_derived_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_derived_prepare(const double* params, double* coeffs) {
+  const double c1 = params[0];
+  const double c2 = params[1];
+  const double c3 = params[2];
+  const double c4 = params[3];
+  const double c5 = params[4];
+  const double c6 = params[5];
+  const double _tmp0 = c1*c2;
+  const double _tmp1 = _tmp0 + 1.0;
+  const double _tmp2 = c1 + c2;
+  const double _tmp3 = c3*_tmp2;
+  const double _tmp4 = c4*(_tmp0 + _tmp3 + 2.0);
+  const double _tmp5 = c3*_tmp1;
+  const double _tmp6 = c4*(c1 + _tmp5);
+  const double _tmp7 = c5*(_tmp0 + _tmp6 + 1.0);
+  const double _tmp8 = c5*(2.0*c1 + _tmp5 + _tmp4 + c2);
+  const double _tmp9 = c4*(c1 + c2 + c3);
+  const double _tmp10 = c5*(_tmp0 + _tmp3 + _tmp9 + 3.0);
+  const double _tmp11 = c5*(c1 + c2 + c3 + c4);
+  coeffs[0] = 3.0*c1 + 2.0*c3*_tmp1 + _tmp4 + _tmp7 + c6*(2.0*c1*c2 + _tmp3 + _tmp6 + _tmp8 + 3.0) + c2;
+  coeffs[1] = 3.0*c1*c2 + 2.0*c3*_tmp2 + _tmp9 + _tmp6 + _tmp8 + c6*(3.0*c1 + _tmp5 + _tmp4 + _tmp10 + 2.0*c2 + c3) + 6.0;
+  coeffs[2] = 4.0*c1 + _tmp5 + _tmp4 + _tmp10 + c6*(_tmp0 + _tmp3 + _tmp9 + _tmp11 + 4.0) + 3.0*c2 + 2.0*c3 + c4;
+  coeffs[3] = c1 + c2 + c3 + c4 + c5 + c6;
+  coeffs[4] = _tmp0 + _tmp3 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + 5.0;
+  coeffs[5] = _tmp0 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + 1.0;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_derived_preparef(const float* params, float* coeffs) {
+  const float c1 = params[0];
+  const float c2 = params[1];
+  const float c3 = params[2];
+  const float c4 = params[3];
+  const float c5 = params[4];
+  const float c6 = params[5];
+  const float _tmp0 = c1*c2;
+  const float _tmp1 = _tmp0 + 1.0f;
+  const float _tmp2 = c1 + c2;
+  const float _tmp3 = c3*_tmp2;
+  const float _tmp4 = c4*(_tmp0 + _tmp3 + 2.0f);
+  const float _tmp5 = c3*_tmp1;
+  const float _tmp6 = c4*(c1 + _tmp5);
+  const float _tmp7 = c5*(_tmp0 + _tmp6 + 1.0f);
+  const float _tmp8 = c5*(2.0f*c1 + _tmp5 + _tmp4 + c2);
+  const float _tmp9 = c4*(c1 + c2 + c3);
+  const float _tmp10 = c5*(_tmp0 + _tmp3 + _tmp9 + 3.0f);
+  const float _tmp11 = c5*(c1 + c2 + c3 + c4);
+  coeffs[0] = 3.0f*c1 + 2.0f*c3*_tmp1 + _tmp4 + _tmp7 + c6*(2.0f*c1*c2 + _tmp3 + _tmp6 + _tmp8 + 3.0f) + c2;
+  coeffs[1] = 3.0f*c1*c2 + 2.0f*c3*_tmp2 + _tmp9 + _tmp6 + _tmp8 + c6*(3.0f*c1 + _tmp5 + _tmp4 + _tmp10 + 2.0f*c2 + c3) + 6.0f;
+  coeffs[2] = 4.0f*c1 + _tmp5 + _tmp4 + _tmp10 + c6*(_tmp0 + _tmp3 + _tmp9 + _tmp11 + 4.0f) + 3.0f*c2 + 2.0f*c3 + c4;
+  coeffs[3] = c1 + c2 + c3 + c4 + c5 + c6;
+  coeffs[4] = _tmp0 + _tmp3 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + 5.0f;
+  coeffs[5] = _tmp0 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + 1.0f;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 12. lawgen_generated_chain6_thesis_bs_derived_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_derived_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  (void)ctrl;
+  (void)params;
+  (void)ctrl_dot;
+  const double x1 = state[0];
+  const double x2 = state[1];
+  const double x3 = state[2];
+  const double x4 = state[3];
+  const double x5 = state[4];
+  const double x6 = state[5];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _k4 = coeffs[4];
+  const double _k5 = coeffs[5];
+  input[0] = -x1*_k5 - x2*_k0 - x3*_k1 - x4*_k2 - x5*_k4 - x6*_k3;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_derived_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  (void)ctrl;
+  (void)params;
+  (void)ctrl_dot;
+  const float x1 = state[0];
+  const float x2 = state[1];
+  const float x3 = state[2];
+  const float x4 = state[3];
+  const float x5 = state[4];
+  const float x6 = state[5];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _k4 = coeffs[4];
+  const float _k5 = coeffs[5];
+  input[0] = -x1*_k5 - x2*_k0 - x3*_k1 - x4*_k2 - x5*_k4 - x6*_k3;
 }
 
 /// Monitors of chain6.thesis_bs_derived, monitor[i] in the order of LAWGEN_GENERATED_CHAIN6_THESIS_BS_DERIVED_MONITOR_NAMES.

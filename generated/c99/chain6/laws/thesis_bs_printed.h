@@ -63,7 +63,9 @@ enum {
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_PRINTED_NUM_INPUTS = 1,
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_PRINTED_NUM_CTRL_STATES = 0,
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_PRINTED_NUM_PARAMS = 6,
-  LAWGEN_GENERATED_CHAIN6_THESIS_BS_PRINTED_NUM_MONITORS = 7
+  LAWGEN_GENERATED_CHAIN6_THESIS_BS_PRINTED_NUM_MONITORS = 7,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_CHAIN6_THESIS_BS_PRINTED_NUM_COEFFS = 0
 };
 enum {
   LAWGEN_GENERATED_CHAIN6_THESIS_BS_PRINTED_STATE_X1 = 0,
@@ -140,6 +142,48 @@ LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_printed_eval(const
 LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_printed_evalf(const float* state, const float* ctrl, const float* params, float* input, float* ctrl_dot) {
   (void)ctrl;
   (void)params;
+  (void)ctrl_dot;
+  const float x1 = state[0];
+  const float x2 = state[1];
+  const float x3 = state[2];
+  const float x4 = state[3];
+  const float x5 = state[4];
+  const float x6 = state[5];
+  input[0] = -325.0f*x1 - 150.0f*x2 - 123.0f*x3 - 56.0f*x4 - 22.0f*x5 - 6.0f*x6;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0. lawgen_generated_chain6_thesis_bs_printed_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_printed_prepare(const double* params, double* coeffs) {
+  (void)params;
+  (void)coeffs;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_printed_preparef(const float* params, float* coeffs) {
+  (void)params;
+  (void)coeffs;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 12. lawgen_generated_chain6_thesis_bs_printed_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  (void)ctrl;
+  (void)params;
+  (void)coeffs;
+  (void)ctrl_dot;
+  const double x1 = state[0];
+  const double x2 = state[1];
+  const double x3 = state[2];
+  const double x4 = state[3];
+  const double x5 = state[4];
+  const double x6 = state[5];
+  input[0] = -325.0*x1 - 150.0*x2 - 123.0*x3 - 56.0*x4 - 22.0*x5 - 6.0*x6;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_bs_printed_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  (void)ctrl;
+  (void)params;
+  (void)coeffs;
   (void)ctrl_dot;
   const float x1 = state[0];
   const float x2 = state[1];

@@ -59,7 +59,9 @@ enum {
   LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_PRINTED_NUM_INPUTS = 1,
   LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_PRINTED_NUM_CTRL_STATES = 0,
   LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_PRINTED_NUM_PARAMS = 2,
-  LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_PRINTED_NUM_MONITORS = 1
+  LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_PRINTED_NUM_MONITORS = 1,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_PRINTED_NUM_COEFFS = 0
 };
 enum {
   LAWGEN_GENERATED_CHAIN6_THESIS_FOSMC_PRINTED_STATE_X1 = 0,
@@ -118,6 +120,50 @@ LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_fosmc_printed_eval(co
 }
 LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_fosmc_printed_evalf(const float* state, const float* ctrl, const float* params, float* input, float* ctrl_dot) {
   (void)ctrl;
+  (void)ctrl_dot;
+  const float x1 = state[0];
+  const float x2 = state[1];
+  const float x3 = state[2];
+  const float x4 = state[3];
+  const float x5 = state[4];
+  const float x6 = state[5];
+  const float k = params[0];
+  const float _tmp0 = x1 + 5.0f*x2 + 10.0f*x3 + 10.0f*x4 + 5.0f*x5 + x6;
+  input[0] = -k*_tmp0 - k*(float)((_tmp0 > 0.0f) - (_tmp0 < 0.0f)) - x2 - 5.0f*x3 - 10.0f*x4 - 10.0f*x5 - 5.0f*x6;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0. lawgen_generated_chain6_thesis_fosmc_printed_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_fosmc_printed_prepare(const double* params, double* coeffs) {
+  (void)params;
+  (void)coeffs;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_fosmc_printed_preparef(const float* params, float* coeffs) {
+  (void)params;
+  (void)coeffs;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 25. lawgen_generated_chain6_thesis_fosmc_printed_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_fosmc_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  (void)ctrl;
+  (void)coeffs;
+  (void)ctrl_dot;
+  const double x1 = state[0];
+  const double x2 = state[1];
+  const double x3 = state[2];
+  const double x4 = state[3];
+  const double x5 = state[4];
+  const double x6 = state[5];
+  const double k = params[0];
+  const double _tmp0 = x1 + 5.0*x2 + 10.0*x3 + 10.0*x4 + 5.0*x5 + x6;
+  input[0] = -k*_tmp0 - k*(double)((_tmp0 > 0.0) - (_tmp0 < 0.0)) - x2 - 5.0*x3 - 10.0*x4 - 10.0*x5 - 5.0*x6;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_chain6_thesis_fosmc_printed_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  (void)ctrl;
+  (void)coeffs;
   (void)ctrl_dot;
   const float x1 = state[0];
   const float x2 = state[1];

@@ -70,7 +70,9 @@ enum {
   LAWGEN_GENERATED_PVTOL_FLAT_BS_NUM_INPUTS = 2,
   LAWGEN_GENERATED_PVTOL_FLAT_BS_NUM_CTRL_STATES = 2,
   LAWGEN_GENERATED_PVTOL_FLAT_BS_NUM_PARAMS = 13,
-  LAWGEN_GENERATED_PVTOL_FLAT_BS_NUM_MONITORS = 10
+  LAWGEN_GENERATED_PVTOL_FLAT_BS_NUM_MONITORS = 10,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_PVTOL_FLAT_BS_NUM_COEFFS = 8
 };
 enum {
   LAWGEN_GENERATED_PVTOL_FLAT_BS_STATE_X = 0,
@@ -240,6 +242,124 @@ LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_bs_evalf(const float* st
   input[1] = _tmp1*_tmp2*_tmp7 + _tmp1*_tmp3*_tmp11;
   ctrl_dot[0] = ubard;
   ctrl_dot[1] = _tmp3*_tmp7 - _tmp2*_tmp11;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 50. lawgen_generated_pvtol_flat_bs_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_bs_prepare(const double* params, double* coeffs) {
+  const double c1 = params[4];
+  const double c2 = params[5];
+  const double c3 = params[6];
+  const double c4 = params[7];
+  const double d1 = params[8];
+  const double d2 = params[9];
+  const double d3 = params[10];
+  const double d4 = params[11];
+  const double _tmp0 = c1*c2;
+  const double _tmp1 = c3*(_tmp0 + 1.0);
+  const double _tmp2 = c3*(c1 + c2);
+  const double _tmp3 = d1*d2;
+  const double _tmp4 = d3*(_tmp3 + 1.0);
+  const double _tmp5 = d3*(d1 + d2);
+  coeffs[0] = 2.0*c1 + _tmp1 + c4*(_tmp0 + _tmp2 + 2.0) + c2;
+  coeffs[1] = 2.0*d1 + _tmp4 + d4*(_tmp3 + _tmp5 + 2.0) + d2;
+  coeffs[2] = c1 + c2 + c3 + c4;
+  coeffs[3] = _tmp0 + _tmp2 + c4*(c1 + c2 + c3) + 3.0;
+  coeffs[4] = _tmp0 + c4*(c1 + _tmp1) + 1.0;
+  coeffs[5] = d1 + d2 + d3 + d4;
+  coeffs[6] = _tmp3 + _tmp5 + d4*(d1 + d2 + d3) + 3.0;
+  coeffs[7] = _tmp3 + d4*(d1 + _tmp4) + 1.0;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_bs_preparef(const float* params, float* coeffs) {
+  const float c1 = params[4];
+  const float c2 = params[5];
+  const float c3 = params[6];
+  const float c4 = params[7];
+  const float d1 = params[8];
+  const float d2 = params[9];
+  const float d3 = params[10];
+  const float d4 = params[11];
+  const float _tmp0 = c1*c2;
+  const float _tmp1 = c3*(_tmp0 + 1.0f);
+  const float _tmp2 = c3*(c1 + c2);
+  const float _tmp3 = d1*d2;
+  const float _tmp4 = d3*(_tmp3 + 1.0f);
+  const float _tmp5 = d3*(d1 + d2);
+  coeffs[0] = 2.0f*c1 + _tmp1 + c4*(_tmp0 + _tmp2 + 2.0f) + c2;
+  coeffs[1] = 2.0f*d1 + _tmp4 + d4*(_tmp3 + _tmp5 + 2.0f) + d2;
+  coeffs[2] = c1 + c2 + c3 + c4;
+  coeffs[3] = _tmp0 + _tmp2 + c4*(c1 + c2 + c3) + 3.0f;
+  coeffs[4] = _tmp0 + c4*(c1 + _tmp1) + 1.0f;
+  coeffs[5] = d1 + d2 + d3 + d4;
+  coeffs[6] = _tmp3 + _tmp5 + d4*(d1 + d2 + d3) + 3.0f;
+  coeffs[7] = _tmp3 + d4*(d1 + _tmp4) + 1.0f;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 67. lawgen_generated_pvtol_flat_bs_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_bs_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  const double x = state[0];
+  const double vx = state[1];
+  const double y = state[2];
+  const double vy = state[3];
+  const double theta = state[4];
+  const double omega = state[5];
+  const double ubar = ctrl[0];
+  const double ubard = ctrl[1];
+  const double g = params[2];
+  const double eps = params[3];
+  const double delta = params[12];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _k4 = coeffs[4];
+  const double _k5 = coeffs[5];
+  const double _k6 = coeffs[6];
+  const double _k7 = coeffs[7];
+  const double _tmp0 = omega*omega;
+  const double _tmp1 = 1.0/(ubar + delta*copysign(1.0, ubar));
+  const double _tmp2 = cos(theta);
+  const double _tmp3 = sin(theta);
+  const double _tmp4 = _k4*(x - eps*_tmp3) + _k0*(vx - omega*eps*_tmp2) - 2.0*omega*ubard*_tmp2 - ubar*_k3*_tmp3 + ubar*_tmp0*_tmp3 - _k2*(ubard*_tmp3 + omega*ubar*_tmp2);
+  const double _tmp5 = _k7*(y + eps*(_tmp2 - 1.0)) + _k1*(vy - omega*eps*_tmp3) - 2.0*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k6*(ubar*_tmp2 - g) + _k5*(ubard*_tmp2 - omega*ubar*_tmp3);
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp4 + _tmp1*_tmp3*_tmp5;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp4 - _tmp2*_tmp5;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_bs_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  const float x = state[0];
+  const float vx = state[1];
+  const float y = state[2];
+  const float vy = state[3];
+  const float theta = state[4];
+  const float omega = state[5];
+  const float ubar = ctrl[0];
+  const float ubard = ctrl[1];
+  const float g = params[2];
+  const float eps = params[3];
+  const float delta = params[12];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _k4 = coeffs[4];
+  const float _k5 = coeffs[5];
+  const float _k6 = coeffs[6];
+  const float _k7 = coeffs[7];
+  const float _tmp0 = omega*omega;
+  const float _tmp1 = 1.0f/(ubar + delta*copysignf(1.0f, ubar));
+  const float _tmp2 = cosf(theta);
+  const float _tmp3 = sinf(theta);
+  const float _tmp4 = _k4*(x - eps*_tmp3) + _k0*(vx - omega*eps*_tmp2) - 2.0f*omega*ubard*_tmp2 - ubar*_k3*_tmp3 + ubar*_tmp0*_tmp3 - _k2*(ubard*_tmp3 + omega*ubar*_tmp2);
+  const float _tmp5 = _k7*(y + eps*(_tmp2 - 1.0f)) + _k1*(vy - omega*eps*_tmp3) - 2.0f*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k6*(ubar*_tmp2 - g) + _k5*(ubard*_tmp2 - omega*ubar*_tmp3);
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp4 + _tmp1*_tmp3*_tmp5;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp4 - _tmp2*_tmp5;
 }
 
 /// Monitors of pvtol.flat_bs, monitor[i] in the order of LAWGEN_GENERATED_PVTOL_FLAT_BS_MONITOR_NAMES.

@@ -66,7 +66,9 @@ enum {
   LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_NUM_INPUTS = 2,
   LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_NUM_CTRL_STATES = 2,
   LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_NUM_PARAMS = 9,
-  LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_NUM_MONITORS = 2
+  LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_NUM_MONITORS = 2,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_NUM_COEFFS = 4
 };
 enum {
   LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_STATE_X = 0,
@@ -216,6 +218,102 @@ LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_smc_bl_evalf(const float
   input[1] = _tmp1*_tmp2*_tmp9 + _tmp1*_tmp4*_tmp15;
   ctrl_dot[0] = ubard;
   ctrl_dot[1] = _tmp4*_tmp9 - _tmp2*_tmp15;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 6. lawgen_generated_pvtol_flat_smc_bl_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_smc_bl_prepare(const double* params, double* coeffs) {
+  const double lambda = params[4];
+  const double phi = params[7];
+  coeffs[0] = 3.0*lambda;
+  coeffs[1] = 3.0*lambda*lambda;
+  coeffs[2] = lambda*lambda*lambda;
+  coeffs[3] = 1.0/phi;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_smc_bl_preparef(const float* params, float* coeffs) {
+  const float lambda = params[4];
+  const float phi = params[7];
+  coeffs[0] = 3.0f*lambda;
+  coeffs[1] = 3.0f*lambda*lambda;
+  coeffs[2] = lambda*lambda*lambda;
+  coeffs[3] = 1.0f/phi;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 96. lawgen_generated_pvtol_flat_smc_bl_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_smc_bl_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  const double x = state[0];
+  const double vx = state[1];
+  const double y = state[2];
+  const double vy = state[3];
+  const double theta = state[4];
+  const double omega = state[5];
+  const double ubar = ctrl[0];
+  const double ubard = ctrl[1];
+  const double g = params[2];
+  const double eps = params[3];
+  const double k = params[5];
+  const double q = params[6];
+  const double delta = params[8];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _tmp0 = omega*omega;
+  const double _tmp1 = 1.0/(ubar + delta*copysign(1.0, ubar));
+  const double _tmp2 = cos(theta);
+  const double _tmp3 = sin(theta);
+  const double _tmp4 = vx - omega*eps*_tmp2;
+  const double _tmp5 = _k2*(x - eps*_tmp3) + _k1*_tmp4 - ubard*_tmp3 - ubar*_k0*_tmp3 - omega*ubar*_tmp2;
+  const double _tmp6 = q*_tmp5 + k*fmin(1.0, fmax((-1.0), _k3*_tmp5)) + _k2*_tmp4 - 2.0*omega*ubard*_tmp2 - ubar*_k1*_tmp3 + ubar*_tmp0*_tmp3 - _k0*(ubard*_tmp3 + omega*ubar*_tmp2);
+  const double _tmp7 = vy - omega*eps*_tmp3;
+  const double _tmp8 = ubard*_tmp2;
+  const double _tmp9 = -omega*ubar*_tmp3;
+  const double _tmp10 = ubar*_tmp2 - g;
+  const double _tmp11 = _k2*(y + eps*(_tmp2 - 1.0)) + _k1*_tmp7 + _tmp8 + _tmp9 + _k0*_tmp10;
+  const double _tmp12 = q*_tmp11 + k*fmin(1.0, fmax((-1.0), _k3*_tmp11)) + _k2*_tmp7 - 2.0*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k1*_tmp10 + _k0*(_tmp8 + _tmp9);
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp6 + _tmp1*_tmp3*_tmp12;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp6 - _tmp2*_tmp12;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_smc_bl_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  const float x = state[0];
+  const float vx = state[1];
+  const float y = state[2];
+  const float vy = state[3];
+  const float theta = state[4];
+  const float omega = state[5];
+  const float ubar = ctrl[0];
+  const float ubard = ctrl[1];
+  const float g = params[2];
+  const float eps = params[3];
+  const float k = params[5];
+  const float q = params[6];
+  const float delta = params[8];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _tmp0 = omega*omega;
+  const float _tmp1 = 1.0f/(ubar + delta*copysignf(1.0f, ubar));
+  const float _tmp2 = cosf(theta);
+  const float _tmp3 = sinf(theta);
+  const float _tmp4 = vx - omega*eps*_tmp2;
+  const float _tmp5 = _k2*(x - eps*_tmp3) + _k1*_tmp4 - ubard*_tmp3 - ubar*_k0*_tmp3 - omega*ubar*_tmp2;
+  const float _tmp6 = q*_tmp5 + k*fminf(1.0f, fmaxf((-1.0f), _k3*_tmp5)) + _k2*_tmp4 - 2.0f*omega*ubard*_tmp2 - ubar*_k1*_tmp3 + ubar*_tmp0*_tmp3 - _k0*(ubard*_tmp3 + omega*ubar*_tmp2);
+  const float _tmp7 = vy - omega*eps*_tmp3;
+  const float _tmp8 = ubard*_tmp2;
+  const float _tmp9 = -omega*ubar*_tmp3;
+  const float _tmp10 = ubar*_tmp2 - g;
+  const float _tmp11 = _k2*(y + eps*(_tmp2 - 1.0f)) + _k1*_tmp7 + _tmp8 + _tmp9 + _k0*_tmp10;
+  const float _tmp12 = q*_tmp11 + k*fminf(1.0f, fmaxf((-1.0f), _k3*_tmp11)) + _k2*_tmp7 - 2.0f*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k1*_tmp10 + _k0*(_tmp8 + _tmp9);
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp6 + _tmp1*_tmp3*_tmp12;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp6 - _tmp2*_tmp12;
 }
 
 /// Monitors of pvtol.flat_smc_bl, monitor[i] in the order of LAWGEN_GENERATED_PVTOL_FLAT_SMC_BL_MONITOR_NAMES.

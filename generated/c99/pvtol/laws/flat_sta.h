@@ -65,7 +65,9 @@ enum {
   LAWGEN_GENERATED_PVTOL_FLAT_STA_NUM_INPUTS = 2,
   LAWGEN_GENERATED_PVTOL_FLAT_STA_NUM_CTRL_STATES = 4,
   LAWGEN_GENERATED_PVTOL_FLAT_STA_NUM_PARAMS = 8,
-  LAWGEN_GENERATED_PVTOL_FLAT_STA_NUM_MONITORS = 2
+  LAWGEN_GENERATED_PVTOL_FLAT_STA_NUM_MONITORS = 2,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_PVTOL_FLAT_STA_NUM_COEFFS = 3
 };
 enum {
   LAWGEN_GENERATED_PVTOL_FLAT_STA_STATE_X = 0,
@@ -222,6 +224,108 @@ LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_sta_evalf(const float* s
   ctrl_dot[1] = _tmp4*_tmp9 - _tmp2*_tmp16;
   ctrl_dot[2] = -k2*_tmp8;
   ctrl_dot[3] = -k2*_tmp15;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 5. lawgen_generated_pvtol_flat_sta_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_sta_prepare(const double* params, double* coeffs) {
+  const double lambda = params[4];
+  coeffs[0] = 3.0*lambda;
+  coeffs[1] = 3.0*lambda*lambda;
+  coeffs[2] = lambda*lambda*lambda;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_sta_preparef(const float* params, float* coeffs) {
+  const float lambda = params[4];
+  coeffs[0] = 3.0f*lambda;
+  coeffs[1] = 3.0f*lambda*lambda;
+  coeffs[2] = lambda*lambda*lambda;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 104. lawgen_generated_pvtol_flat_sta_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_sta_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  const double x = state[0];
+  const double vx = state[1];
+  const double y = state[2];
+  const double vy = state[3];
+  const double theta = state[4];
+  const double omega = state[5];
+  const double ubar = ctrl[0];
+  const double ubard = ctrl[1];
+  const double wx = ctrl[2];
+  const double wy = ctrl[3];
+  const double g = params[2];
+  const double eps = params[3];
+  const double k1 = params[5];
+  const double k2 = params[6];
+  const double delta = params[7];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _tmp0 = omega*omega;
+  const double _tmp1 = 1.0/(ubar + delta*copysign(1.0, ubar));
+  const double _tmp2 = cos(theta);
+  const double _tmp3 = sin(theta);
+  const double _tmp4 = vx - omega*eps*_tmp2;
+  const double _tmp5 = _k2*(x - eps*_tmp3) + _k1*_tmp4 - ubard*_tmp3 - ubar*_k0*_tmp3 - omega*ubar*_tmp2;
+  const double _tmp6 = (double)((_tmp5 > 0.0) - (_tmp5 < 0.0));
+  const double _tmp7 = k1*sqrt(fabs(_tmp5))*_tmp6 + _k2*_tmp4 - 2.0*omega*ubard*_tmp2 - ubar*_k1*_tmp3 + ubar*_tmp0*_tmp3 - _k0*(ubard*_tmp3 + omega*ubar*_tmp2) - wx;
+  const double _tmp8 = vy - omega*eps*_tmp3;
+  const double _tmp9 = ubard*_tmp2;
+  const double _tmp10 = -omega*ubar*_tmp3;
+  const double _tmp11 = ubar*_tmp2 - g;
+  const double _tmp12 = _k2*(y + eps*(_tmp2 - 1.0)) + _k1*_tmp8 + _tmp9 + _tmp10 + _k0*_tmp11;
+  const double _tmp13 = (double)((_tmp12 > 0.0) - (_tmp12 < 0.0));
+  const double _tmp14 = k1*sqrt(fabs(_tmp12))*_tmp13 + _k2*_tmp8 - 2.0*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k1*_tmp11 + _k0*(_tmp9 + _tmp10) - wy;
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp7 + _tmp1*_tmp3*_tmp14;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp7 - _tmp2*_tmp14;
+  ctrl_dot[2] = -k2*_tmp6;
+  ctrl_dot[3] = -k2*_tmp13;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_flat_sta_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  const float x = state[0];
+  const float vx = state[1];
+  const float y = state[2];
+  const float vy = state[3];
+  const float theta = state[4];
+  const float omega = state[5];
+  const float ubar = ctrl[0];
+  const float ubard = ctrl[1];
+  const float wx = ctrl[2];
+  const float wy = ctrl[3];
+  const float g = params[2];
+  const float eps = params[3];
+  const float k1 = params[5];
+  const float k2 = params[6];
+  const float delta = params[7];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _tmp0 = omega*omega;
+  const float _tmp1 = 1.0f/(ubar + delta*copysignf(1.0f, ubar));
+  const float _tmp2 = cosf(theta);
+  const float _tmp3 = sinf(theta);
+  const float _tmp4 = vx - omega*eps*_tmp2;
+  const float _tmp5 = _k2*(x - eps*_tmp3) + _k1*_tmp4 - ubard*_tmp3 - ubar*_k0*_tmp3 - omega*ubar*_tmp2;
+  const float _tmp6 = (float)((_tmp5 > 0.0f) - (_tmp5 < 0.0f));
+  const float _tmp7 = k1*sqrtf(fabsf(_tmp5))*_tmp6 + _k2*_tmp4 - 2.0f*omega*ubard*_tmp2 - ubar*_k1*_tmp3 + ubar*_tmp0*_tmp3 - _k0*(ubard*_tmp3 + omega*ubar*_tmp2) - wx;
+  const float _tmp8 = vy - omega*eps*_tmp3;
+  const float _tmp9 = ubard*_tmp2;
+  const float _tmp10 = -omega*ubar*_tmp3;
+  const float _tmp11 = ubar*_tmp2 - g;
+  const float _tmp12 = _k2*(y + eps*(_tmp2 - 1.0f)) + _k1*_tmp8 + _tmp9 + _tmp10 + _k0*_tmp11;
+  const float _tmp13 = (float)((_tmp12 > 0.0f) - (_tmp12 < 0.0f));
+  const float _tmp14 = k1*sqrtf(fabsf(_tmp12))*_tmp13 + _k2*_tmp8 - 2.0f*omega*ubard*_tmp3 - ubar*_tmp0*_tmp2 + _k1*_tmp11 + _k0*(_tmp9 + _tmp10) - wy;
+  input[0] = eps*_tmp0 + ubar;
+  input[1] = _tmp1*_tmp2*_tmp7 + _tmp1*_tmp3*_tmp14;
+  ctrl_dot[0] = ubard;
+  ctrl_dot[1] = _tmp3*_tmp7 - _tmp2*_tmp14;
+  ctrl_dot[2] = -k2*_tmp6;
+  ctrl_dot[3] = -k2*_tmp13;
 }
 
 /// Monitors of pvtol.flat_sta, monitor[i] in the order of LAWGEN_GENERATED_PVTOL_FLAT_STA_MONITOR_NAMES.

@@ -65,7 +65,9 @@ enum {
   LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_NUM_INPUTS = 2,
   LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_NUM_CTRL_STATES = 3,
   LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_NUM_PARAMS = 8,
-  LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_NUM_MONITORS = 0
+  LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_NUM_MONITORS = 0,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_NUM_COEFFS = 6
 };
 enum {
   LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_STATE_X = 0,
@@ -189,6 +191,102 @@ LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_asmc_printed_evalf(con
   ctrl_dot[0] = vd;
   ctrl_dot[1] = -k*_tmp6 - k*_tmp7 - vx - 5.0f*y - _tmp3*_tmp4 - 10.0f*vy - 10.0f*theta - 5.0f*omega - 10.0f*v - 5.0f*vd;
   ctrl_dot[2] = k2*(k*_tmp6 + k*_tmp7 + vx + 5.0f*y + _tmp5 + 10.0f*vy + 10.0f*theta + 5.0f*omega + 10.0f*v - k1*_tmp8 - k1*(float)((_tmp8 > 0.0f) - (_tmp8 < 0.0f)) + 4.0f*vd) - v*lambda - vd;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 12. lawgen_generated_pvtol_thesis_asmc_printed_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_asmc_printed_prepare(const double* params, double* coeffs) {
+  const double eps = params[3];
+  const double lambda = params[7];
+  coeffs[0] = 10.0*lambda*lambda;
+  coeffs[1] = 10.0*lambda*lambda*lambda;
+  coeffs[2] = 5.0*lambda;
+  coeffs[3] = 5.0*lambda*lambda*lambda*lambda;
+  coeffs[4] = 1.0/eps;
+  coeffs[5] = pow(lambda, 5.0);
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_asmc_printed_preparef(const float* params, float* coeffs) {
+  const float eps = params[3];
+  const float lambda = params[7];
+  coeffs[0] = 10.0f*lambda*lambda;
+  coeffs[1] = 10.0f*lambda*lambda*lambda;
+  coeffs[2] = 5.0f*lambda;
+  coeffs[3] = 5.0f*lambda*lambda*lambda*lambda;
+  coeffs[4] = 1.0f/eps;
+  coeffs[5] = powf(lambda, 5.0f);
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 76. lawgen_generated_pvtol_thesis_asmc_printed_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_asmc_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  const double x = state[0];
+  const double vx = state[1];
+  const double y = state[2];
+  const double vy = state[3];
+  const double theta = state[4];
+  const double omega = state[5];
+  const double v = ctrl[0];
+  const double vd = ctrl[1];
+  const double g = params[2];
+  const double k = params[4];
+  const double k1 = params[5];
+  const double k2 = params[6];
+  const double lambda = params[7];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _k4 = coeffs[4];
+  const double _k5 = coeffs[5];
+  const double _tmp0 = sin(theta);
+  const double _tmp1 = cos(theta);
+  const double _tmp2 = theta + v + g;
+  const double _tmp3 = y*_tmp1 + _tmp0*_tmp2;
+  const double _tmp4 = _k4*_tmp3;
+  const double _tmp5 = x*_k5 + vx*_k3 + y*_k1 + vy*_k0 + _k2*(theta + v) + omega + vd;
+  const double _tmp6 = (double)((_tmp5 > 0.0) - (_tmp5 < 0.0));
+  const double _tmp7 = v*lambda + vd;
+  input[0] = -y*_tmp0 + _tmp1*_tmp2;
+  input[1] = _tmp4;
+  ctrl_dot[0] = vd;
+  ctrl_dot[1] = -k*_tmp5 - k*_tmp6 - vx - 5.0*y - _k4*_tmp3 - 10.0*vy - 10.0*theta - 5.0*omega - 10.0*v - 5.0*vd;
+  ctrl_dot[2] = k2*(k*_tmp5 + k*_tmp6 + vx + 5.0*y + _tmp4 + 10.0*vy + 10.0*theta + 5.0*omega + 10.0*v - k1*_tmp7 - k1*(double)((_tmp7 > 0.0) - (_tmp7 < 0.0)) + 4.0*vd) - v*lambda - vd;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_asmc_printed_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  const float x = state[0];
+  const float vx = state[1];
+  const float y = state[2];
+  const float vy = state[3];
+  const float theta = state[4];
+  const float omega = state[5];
+  const float v = ctrl[0];
+  const float vd = ctrl[1];
+  const float g = params[2];
+  const float k = params[4];
+  const float k1 = params[5];
+  const float k2 = params[6];
+  const float lambda = params[7];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _k4 = coeffs[4];
+  const float _k5 = coeffs[5];
+  const float _tmp0 = sinf(theta);
+  const float _tmp1 = cosf(theta);
+  const float _tmp2 = theta + v + g;
+  const float _tmp3 = y*_tmp1 + _tmp0*_tmp2;
+  const float _tmp4 = _k4*_tmp3;
+  const float _tmp5 = x*_k5 + vx*_k3 + y*_k1 + vy*_k0 + _k2*(theta + v) + omega + vd;
+  const float _tmp6 = (float)((_tmp5 > 0.0f) - (_tmp5 < 0.0f));
+  const float _tmp7 = v*lambda + vd;
+  input[0] = -y*_tmp0 + _tmp1*_tmp2;
+  input[1] = _tmp4;
+  ctrl_dot[0] = vd;
+  ctrl_dot[1] = -k*_tmp5 - k*_tmp6 - vx - 5.0f*y - _k4*_tmp3 - 10.0f*vy - 10.0f*theta - 5.0f*omega - 10.0f*v - 5.0f*vd;
+  ctrl_dot[2] = k2*(k*_tmp5 + k*_tmp6 + vx + 5.0f*y + _tmp4 + 10.0f*vy + 10.0f*theta + 5.0f*omega + 10.0f*v - k1*_tmp7 - k1*(float)((_tmp7 > 0.0f) - (_tmp7 < 0.0f)) + 4.0f*vd) - v*lambda - vd;
 }
 
 /// Monitors of pvtol.thesis_asmc_printed, monitor[i] in the order of LAWGEN_GENERATED_PVTOL_THESIS_ASMC_PRINTED_MONITOR_NAMES.

@@ -67,7 +67,9 @@ enum {
   LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_NUM_INPUTS = 2,
   LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_NUM_CTRL_STATES = 0,
   LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_NUM_PARAMS = 10,
-  LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_NUM_MONITORS = 7
+  LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_NUM_MONITORS = 7,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_NUM_COEFFS = 6
 };
 enum {
   LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_STATE_X = 0,
@@ -221,6 +223,112 @@ LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_derived_evalf(const
   const float _tmp14 = c5*(c1 + c2 + c3 + c4);
   input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
   input[1] = -(x - eps*_tmp0)*(_tmp3 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + 1.0f) - (vx - omega*eps*_tmp1)*(3.0f*c1 + 2.0f*c3*_tmp4 + _tmp10 + _tmp7 + c6*(2.0f*c1*c2 + _tmp9 + _tmp6 + _tmp11 + 3.0f) + c2) - _tmp2*(3.0f*c1*c2 + 2.0f*c3*_tmp8 + _tmp12 + _tmp6 + _tmp11 + c6*(3.0f*c1 + _tmp5 + _tmp10 + _tmp13 + 2.0f*c2 + c3) + 6.0f) - (vy - omega*eps*_tmp0)*(4.0f*c1 + _tmp5 + _tmp10 + _tmp13 + c6*(_tmp3 + _tmp9 + _tmp12 + _tmp14 + 4.0f) + 3.0f*c2 + 2.0f*c3 + c4) - theta*(_tmp3 + _tmp9 + _tmp12 + _tmp14 + c6*(c1 + c2 + c3 + c4 + c5) + 5.0f) - omega*(c1 + c2 + c3 + c4 + c5 + c6);
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 98. lawgen_generated_pvtol_thesis_bs_derived_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_derived_prepare(const double* params, double* coeffs) {
+  const double c1 = params[4];
+  const double c2 = params[5];
+  const double c3 = params[6];
+  const double c4 = params[7];
+  const double c5 = params[8];
+  const double c6 = params[9];
+  const double _tmp0 = c1*c2;
+  const double _tmp1 = _tmp0 + 1.0;
+  const double _tmp2 = c1 + c2;
+  const double _tmp3 = c3*_tmp2;
+  const double _tmp4 = c4*(_tmp0 + _tmp3 + 2.0);
+  const double _tmp5 = c3*_tmp1;
+  const double _tmp6 = c4*(c1 + _tmp5);
+  const double _tmp7 = c5*(_tmp0 + _tmp6 + 1.0);
+  const double _tmp8 = c5*(2.0*c1 + _tmp5 + _tmp4 + c2);
+  const double _tmp9 = c4*(c1 + c2 + c3);
+  const double _tmp10 = c5*(_tmp0 + _tmp3 + _tmp9 + 3.0);
+  const double _tmp11 = c5*(c1 + c2 + c3 + c4);
+  coeffs[0] = 3.0*c1 + 2.0*c3*_tmp1 + _tmp4 + _tmp7 + c6*(2.0*c1*c2 + _tmp3 + _tmp6 + _tmp8 + 3.0) + c2;
+  coeffs[1] = 3.0*c1*c2 + 2.0*c3*_tmp2 + _tmp9 + _tmp6 + _tmp8 + c6*(3.0*c1 + _tmp5 + _tmp4 + _tmp10 + 2.0*c2 + c3) + 6.0;
+  coeffs[2] = 4.0*c1 + _tmp5 + _tmp4 + _tmp10 + c6*(_tmp0 + _tmp3 + _tmp9 + _tmp11 + 4.0) + 3.0*c2 + 2.0*c3 + c4;
+  coeffs[3] = c1 + c2 + c3 + c4 + c5 + c6;
+  coeffs[4] = _tmp0 + _tmp3 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + 5.0;
+  coeffs[5] = _tmp0 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + 1.0;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_derived_preparef(const float* params, float* coeffs) {
+  const float c1 = params[4];
+  const float c2 = params[5];
+  const float c3 = params[6];
+  const float c4 = params[7];
+  const float c5 = params[8];
+  const float c6 = params[9];
+  const float _tmp0 = c1*c2;
+  const float _tmp1 = _tmp0 + 1.0f;
+  const float _tmp2 = c1 + c2;
+  const float _tmp3 = c3*_tmp2;
+  const float _tmp4 = c4*(_tmp0 + _tmp3 + 2.0f);
+  const float _tmp5 = c3*_tmp1;
+  const float _tmp6 = c4*(c1 + _tmp5);
+  const float _tmp7 = c5*(_tmp0 + _tmp6 + 1.0f);
+  const float _tmp8 = c5*(2.0f*c1 + _tmp5 + _tmp4 + c2);
+  const float _tmp9 = c4*(c1 + c2 + c3);
+  const float _tmp10 = c5*(_tmp0 + _tmp3 + _tmp9 + 3.0f);
+  const float _tmp11 = c5*(c1 + c2 + c3 + c4);
+  coeffs[0] = 3.0f*c1 + 2.0f*c3*_tmp1 + _tmp4 + _tmp7 + c6*(2.0f*c1*c2 + _tmp3 + _tmp6 + _tmp8 + 3.0f) + c2;
+  coeffs[1] = 3.0f*c1*c2 + 2.0f*c3*_tmp2 + _tmp9 + _tmp6 + _tmp8 + c6*(3.0f*c1 + _tmp5 + _tmp4 + _tmp10 + 2.0f*c2 + c3) + 6.0f;
+  coeffs[2] = 4.0f*c1 + _tmp5 + _tmp4 + _tmp10 + c6*(_tmp0 + _tmp3 + _tmp9 + _tmp11 + 4.0f) + 3.0f*c2 + 2.0f*c3 + c4;
+  coeffs[3] = c1 + c2 + c3 + c4 + c5 + c6;
+  coeffs[4] = _tmp0 + _tmp3 + _tmp9 + _tmp11 + c6*(c1 + c2 + c3 + c4 + c5) + 5.0f;
+  coeffs[5] = _tmp0 + _tmp6 + c6*(c1 + _tmp5 + _tmp7) + 1.0f;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 33. lawgen_generated_pvtol_thesis_bs_derived_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_derived_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const double x = state[0];
+  const double vx = state[1];
+  const double y = state[2];
+  const double vy = state[3];
+  const double theta = state[4];
+  const double omega = state[5];
+  const double g = params[2];
+  const double eps = params[3];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _k4 = coeffs[4];
+  const double _k5 = coeffs[5];
+  const double _tmp0 = sin(theta);
+  const double _tmp1 = cos(theta);
+  const double _tmp2 = y + eps*(_tmp1 - 1.0);
+  input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
+  input[1] = -_k5*(x - eps*_tmp0) - _k0*(vx - omega*eps*_tmp1) - _k1*_tmp2 - _k2*(vy - omega*eps*_tmp0) - theta*_k4 - omega*_k3;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_derived_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const float x = state[0];
+  const float vx = state[1];
+  const float y = state[2];
+  const float vy = state[3];
+  const float theta = state[4];
+  const float omega = state[5];
+  const float g = params[2];
+  const float eps = params[3];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _k4 = coeffs[4];
+  const float _k5 = coeffs[5];
+  const float _tmp0 = sinf(theta);
+  const float _tmp1 = cosf(theta);
+  const float _tmp2 = y + eps*(_tmp1 - 1.0f);
+  input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
+  input[1] = -_k5*(x - eps*_tmp0) - _k0*(vx - omega*eps*_tmp1) - _k1*_tmp2 - _k2*(vy - omega*eps*_tmp0) - theta*_k4 - omega*_k3;
 }
 
 /// Monitors of pvtol.thesis_bs_derived, monitor[i] in the order of LAWGEN_GENERATED_PVTOL_THESIS_BS_DERIVED_MONITOR_NAMES.

@@ -67,7 +67,9 @@ enum {
   LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_NUM_INPUTS = 2,
   LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_NUM_CTRL_STATES = 0,
   LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_NUM_PARAMS = 10,
-  LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_NUM_MONITORS = 0
+  LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_NUM_MONITORS = 0,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_NUM_COEFFS = 4
 };
 enum {
   LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_STATE_X = 0,
@@ -165,6 +167,70 @@ LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_printed_evalf(const
   const float _tmp2 = _tmp1 - g;
   input[0] = -_tmp0*(y + eps*_tmp2) + theta*_tmp1 + _tmp1 + eps*omega*omega;
   input[1] = -325.0f*x - 150.0f*vx - 123.0f*y - 56.0f*vy - 22.0f*theta + 325.0f*eps*_tmp0 + 150.0f*omega*eps*_tmp1 + 56.0f*omega*eps*_tmp0 - 123.0f*eps*_tmp2 - 6.0f*omega;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 4. lawgen_generated_pvtol_thesis_bs_printed_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_printed_prepare(const double* params, double* coeffs) {
+  const double eps = params[3];
+  coeffs[0] = 123.0*eps;
+  coeffs[1] = 150.0*eps;
+  coeffs[2] = 325.0*eps;
+  coeffs[3] = 56.0*eps;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_printed_preparef(const float* params, float* coeffs) {
+  const float eps = params[3];
+  coeffs[0] = 123.0f*eps;
+  coeffs[1] = 150.0f*eps;
+  coeffs[2] = 325.0f*eps;
+  coeffs[3] = 56.0f*eps;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 35. lawgen_generated_pvtol_thesis_bs_printed_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_printed_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const double x = state[0];
+  const double vx = state[1];
+  const double y = state[2];
+  const double vy = state[3];
+  const double theta = state[4];
+  const double omega = state[5];
+  const double g = params[2];
+  const double eps = params[3];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _tmp0 = sin(theta);
+  const double _tmp1 = cos(theta);
+  const double _tmp2 = _tmp1 - g;
+  input[0] = -_tmp0*(y + eps*_tmp2) + theta*_tmp1 + _tmp1 + eps*omega*omega;
+  input[1] = -325.0*x - 150.0*vx - 123.0*y - 56.0*vy - 22.0*theta + _k2*_tmp0 + omega*_k3*_tmp0 + omega*_k1*_tmp1 - _k0*_tmp2 - 6.0*omega;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_bs_printed_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const float x = state[0];
+  const float vx = state[1];
+  const float y = state[2];
+  const float vy = state[3];
+  const float theta = state[4];
+  const float omega = state[5];
+  const float g = params[2];
+  const float eps = params[3];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _tmp0 = sinf(theta);
+  const float _tmp1 = cosf(theta);
+  const float _tmp2 = _tmp1 - g;
+  input[0] = -_tmp0*(y + eps*_tmp2) + theta*_tmp1 + _tmp1 + eps*omega*omega;
+  input[1] = -325.0f*x - 150.0f*vx - 123.0f*y - 56.0f*vy - 22.0f*theta + _k2*_tmp0 + omega*_k3*_tmp0 + omega*_k1*_tmp1 - _k0*_tmp2 - 6.0f*omega;
 }
 
 /// Monitors of pvtol.thesis_bs_printed, monitor[i] in the order of LAWGEN_GENERATED_PVTOL_THESIS_BS_PRINTED_MONITOR_NAMES.

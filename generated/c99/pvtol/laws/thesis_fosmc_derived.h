@@ -63,7 +63,9 @@ enum {
   LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_NUM_INPUTS = 2,
   LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_NUM_CTRL_STATES = 0,
   LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_NUM_PARAMS = 6,
-  LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_NUM_MONITORS = 1
+  LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_NUM_MONITORS = 1,
+  /* entries of coeffs for _prepare and _eval_prepared (0: eval has no parameter-only part) */
+  LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_NUM_COEFFS = 5
 };
 enum {
   LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_STATE_X = 0,
@@ -182,6 +184,82 @@ LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_fosmc_derived_evalf(co
   const float _tmp9 = _tmp3*(x - eps*_tmp0) + 5.0f*_tmp4*_tmp5 + 10.0f*_tmp6*_tmp2 + 10.0f*_tmp7*_tmp8 + 5.0f*theta*lambda + omega;
   input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
   input[1] = -k*_tmp9 - k*(float)((_tmp9 > 0.0f) - (_tmp9 < 0.0f)) - _tmp3*_tmp5 - 5.0f*_tmp4*_tmp2 - 10.0f*_tmp6*_tmp8 - 10.0f*theta*_tmp7 - 5.0f*omega*lambda;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 11. lawgen_generated_pvtol_thesis_fosmc_derived_preparef: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_fosmc_derived_prepare(const double* params, double* coeffs) {
+  const double lambda = params[5];
+  coeffs[0] = 10.0*lambda*lambda;
+  coeffs[1] = 10.0*lambda*lambda*lambda;
+  coeffs[2] = 5.0*lambda;
+  coeffs[3] = 5.0*lambda*lambda*lambda*lambda;
+  coeffs[4] = pow(lambda, 5.0);
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_fosmc_derived_preparef(const float* params, float* coeffs) {
+  const float lambda = params[5];
+  coeffs[0] = 10.0f*lambda*lambda;
+  coeffs[1] = 10.0f*lambda*lambda*lambda;
+  coeffs[2] = 5.0f*lambda;
+  coeffs[3] = 5.0f*lambda*lambda*lambda*lambda;
+  coeffs[4] = powf(lambda, 5.0f);
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 48. lawgen_generated_pvtol_thesis_fosmc_derived_eval_preparedf: the same in float.
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_fosmc_derived_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs, double* input, double* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const double x = state[0];
+  const double vx = state[1];
+  const double y = state[2];
+  const double vy = state[3];
+  const double theta = state[4];
+  const double omega = state[5];
+  const double g = params[2];
+  const double eps = params[3];
+  const double k = params[4];
+  const double _k0 = coeffs[0];
+  const double _k1 = coeffs[1];
+  const double _k2 = coeffs[2];
+  const double _k3 = coeffs[3];
+  const double _k4 = coeffs[4];
+  const double _tmp0 = sin(theta);
+  const double _tmp1 = cos(theta);
+  const double _tmp2 = y + eps*(_tmp1 - 1.0);
+  const double _tmp3 = vx - omega*eps*_tmp1;
+  const double _tmp4 = vy - omega*eps*_tmp0;
+  const double _tmp5 = _k4*(x - eps*_tmp0) + _k3*_tmp3 + _k1*_tmp2 + _k0*_tmp4 + theta*_k2 + omega;
+  input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
+  input[1] = -k*_tmp5 - k*(double)((_tmp5 > 0.0) - (_tmp5 < 0.0)) - _k4*_tmp3 - _k3*_tmp2 - _k1*_tmp4 - theta*_k0 - omega*_k2;
+}
+LAWGEN_GENERATED_C_API void lawgen_generated_pvtol_thesis_fosmc_derived_eval_preparedf(const float* state, const float* ctrl, const float* params, const float* coeffs, float* input, float* ctrl_dot) {
+  (void)ctrl;
+  (void)ctrl_dot;
+  const float x = state[0];
+  const float vx = state[1];
+  const float y = state[2];
+  const float vy = state[3];
+  const float theta = state[4];
+  const float omega = state[5];
+  const float g = params[2];
+  const float eps = params[3];
+  const float k = params[4];
+  const float _k0 = coeffs[0];
+  const float _k1 = coeffs[1];
+  const float _k2 = coeffs[2];
+  const float _k3 = coeffs[3];
+  const float _k4 = coeffs[4];
+  const float _tmp0 = sinf(theta);
+  const float _tmp1 = cosf(theta);
+  const float _tmp2 = y + eps*(_tmp1 - 1.0f);
+  const float _tmp3 = vx - omega*eps*_tmp1;
+  const float _tmp4 = vy - omega*eps*_tmp0;
+  const float _tmp5 = _k4*(x - eps*_tmp0) + _k3*_tmp3 + _k1*_tmp2 + _k0*_tmp4 + theta*_k2 + omega;
+  input[0] = -_tmp0*_tmp2 + _tmp1*(theta + g) + eps*omega*omega;
+  input[1] = -k*_tmp5 - k*(float)((_tmp5 > 0.0f) - (_tmp5 < 0.0f)) - _k4*_tmp3 - _k3*_tmp2 - _k1*_tmp4 - theta*_k0 - omega*_k2;
 }
 
 /// Monitors of pvtol.thesis_fosmc_derived, monitor[i] in the order of LAWGEN_GENERATED_PVTOL_THESIS_FOSMC_DERIVED_MONITOR_NAMES.

@@ -60,6 +60,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 8;
 inline constexpr int kNumMonitors = 0;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 0;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -93,6 +96,29 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 /// Total ops: 8
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar theta = state[2];
+  const Scalar omega = state[3];
+  const Scalar k_F_x = params[4];
+  const Scalar k_F_vx = params[5];
+  const Scalar k_F_theta = params[6];
+  const Scalar k_F_omega = params[7];
+  input[0] = -x*k_F_x - vx*k_F_vx - theta*k_F_theta - omega*k_F_omega;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void prepare(const Scalar* /*params*/, Scalar* /*coeffs*/) noexcept {
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 8
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* /*coeffs*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   const Scalar x = state[0];
   const Scalar vx = state[1];
   const Scalar theta = state[2];
@@ -144,6 +170,13 @@ extern "C" {
 void lawgen_generated_cartpole_lqr_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::cartpole_lqr::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_cartpole_lqr_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::cartpole_lqr::prepare<double>(params, coeffs);
+}
+void lawgen_generated_cartpole_lqr_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::cartpole_lqr::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_cartpole_lqr_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::cartpole_lqr::monitors<double>(state, ctrl, params, monitor);

@@ -64,6 +64,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 12;
 inline constexpr int kNumMonitors = 2;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 10;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -134,6 +137,65 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   input[0] = -_tmp1*(x*k_F_x + vx*k_F_vx + k_F_theta*_tmp2 + omega*k_F_omega) + Scalar(1.0/12.0)*((Scalar(3)*x*c_x + Scalar(3)*vx*c_vx - omega*mp*l*k_E*_tmp0*(Scalar(3)*mp*l*g*_tmp0 + Scalar(2)*mp*_tmp3*l*l - Scalar(3)*mp*l*g))*(Scalar(3)*mp*_tmp2*_tmp2 + Scalar(4)*mc + mp) + Scalar(12)*mp*l*_tmp3*_tmp2 - Scalar(9)*mp*g*_tmp0*_tmp2)*(_tmp1 - Scalar(1));
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 20
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  using std::cos;
+  const Scalar mc = params[0];
+  const Scalar mp = params[1];
+  const Scalar l = params[2];
+  const Scalar g = params[3];
+  const Scalar k_E = params[4];
+  const Scalar c_x = params[5];
+  const Scalar c_vx = params[6];
+  const Scalar width = params[7];
+  coeffs[0] = Scalar(1)/(cos(width) - Scalar(1));
+  coeffs[1] = Scalar(12)*mp*l;
+  coeffs[2] = Scalar(2)*mp*l*l;
+  coeffs[3] = Scalar(3)*c_vx;
+  coeffs[4] = Scalar(3)*c_x;
+  coeffs[5] = Scalar(3)*mp*l*g;
+  coeffs[6] = Scalar(3)*mp;
+  coeffs[7] = Scalar(4)*mc + mp;
+  coeffs[8] = Scalar(9)*mp*g;
+  coeffs[9] = mp*l*k_E;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 41
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar theta = state[2];
+  const Scalar omega = state[3];
+  const Scalar k_F_x = params[8];
+  const Scalar k_F_vx = params[9];
+  const Scalar k_F_theta = params[10];
+  const Scalar k_F_omega = params[11];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _k6 = coeffs[6];
+  const Scalar _k7 = coeffs[7];
+  const Scalar _k8 = coeffs[8];
+  const Scalar _k9 = coeffs[9];
+  const Scalar _tmp0 = cos(theta);
+  const Scalar _tmp1 = exp(-_k0*(_tmp0 - Scalar(1)));
+  const Scalar _tmp2 = sin(theta);
+  const Scalar _tmp3 = omega*omega;
+  input[0] = -_tmp1*(x*k_F_x + vx*k_F_vx + k_F_theta*_tmp2 + omega*k_F_omega) + Scalar(1.0/12.0)*((x*_k4 + vx*_k3 - omega*_k9*_tmp0*(_k5*_tmp0 + _k2*_tmp3 - _k5))*(_k6*_tmp2*_tmp2 + _k7) + _k1*_tmp3*_tmp2 - _k8*_tmp0*_tmp2)*(_tmp1 - Scalar(1));
+}
+
 /// Monitors of cartpole.swing_up, monitor[i] in the order of kMonitorNames.
 ///   E = -g*l*mp + g*l*mp*cos(theta) + 2*mp*l^2*omega^2/3
 ///   w = exp(-(cos(theta) - 1)/(cos(width) - 1))
@@ -191,6 +253,13 @@ extern "C" {
 void lawgen_generated_cartpole_swing_up_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::cartpole_swing_up::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_cartpole_swing_up_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::cartpole_swing_up::prepare<double>(params, coeffs);
+}
+void lawgen_generated_cartpole_swing_up_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::cartpole_swing_up::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_cartpole_swing_up_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::cartpole_swing_up::monitors<double>(state, ctrl, params, monitor);

@@ -62,6 +62,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 10;
 inline constexpr int kNumMonitors = 0;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 0;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStatePhi = 0,
@@ -97,6 +100,29 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 /// Total ops: 8
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar phi = state[0];
+  const Scalar wphi = state[1];
+  const Scalar theta = state[2];
+  const Scalar wtheta = state[3];
+  const Scalar k_tau_phi = params[6];
+  const Scalar k_tau_wphi = params[7];
+  const Scalar k_tau_theta = params[8];
+  const Scalar k_tau_wtheta = params[9];
+  input[0] = -phi*k_tau_phi - wphi*k_tau_wphi - theta*k_tau_theta - wtheta*k_tau_wtheta;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void prepare(const Scalar* /*params*/, Scalar* /*coeffs*/) noexcept {
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 8
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* /*coeffs*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   const Scalar phi = state[0];
   const Scalar wphi = state[1];
   const Scalar theta = state[2];
@@ -150,6 +176,13 @@ extern "C" {
 void lawgen_generated_furuta_lqr_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::furuta_lqr::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_furuta_lqr_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::furuta_lqr::prepare<double>(params, coeffs);
+}
+void lawgen_generated_furuta_lqr_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::furuta_lqr::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_furuta_lqr_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::furuta_lqr::monitors<double>(state, ctrl, params, monitor);

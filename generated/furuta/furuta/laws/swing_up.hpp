@@ -66,6 +66,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 14;
 inline constexpr int kNumMonitors = 2;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 18;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStatePhi = 0,
@@ -152,6 +155,96 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   input[0] = -_tmp2*(phi*k_tau_phi + wphi*k_tau_wphi + k_tau_theta*_tmp3 + wtheta*k_tau_wtheta) + Scalar(0.5)*((Scalar(2)*phi*c_phi + Scalar(2)*wphi*c_wphi + k_E*(wphi*Jp*_tmp4 + wphi*m*_tmp4*_tmp5 + wtheta*r*m*l*_tmp0)*((_tmp6*_tmp4 - _tmp7)*_tmp8 - Scalar(2)*m*l*g*_tmp1))*(_tmp4*_tmp9*_tmp10 + _tmp4*_tmp11*_tmp9*_tmp12 + Scalar(2)*m*Jp*_tmp4*_tmp9*_tmp5 + _tmp4*_tmp13*_tmp11*_tmp9*_tmp5 + Ja*Jp*_tmp9 + Ja*m*_tmp9*_tmp5 + m*Jp*_tmp13*_tmp9) - Scalar(4)*wphi*wtheta*_tmp9*_tmp10*_tmp0*_tmp3 - Scalar(2)*r*m*l*Jp*_tmp6*_tmp9*_tmp3 + Scalar(2)*r*m*l*Jp*_tmp6*_tmp14*_tmp9 - Scalar(2)*r*_tmp6*_tmp11*_tmp9*_tmp15*_tmp3 - Scalar(8)*wphi*wtheta*m*Jp*_tmp9*_tmp5*_tmp0*_tmp3 + Scalar(2)*r*_tmp6*_tmp14*_tmp11*_tmp9*_tmp15 - Scalar(4)*wphi*wtheta*_tmp11*_tmp9*_tmp12*_tmp0*_tmp3 + Scalar(2)*r*m*l*Jp*_tmp7*_tmp9*_tmp3 + Scalar(2)*r*_tmp7*_tmp11*_tmp9*_tmp15*_tmp3 - Scalar(2)*r*g*_tmp11*_tmp9*_tmp5*_tmp0*_tmp3)*(_tmp2 - Scalar(1));
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 65
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  using std::cos;
+  const Scalar Ja = params[0];
+  const Scalar r = params[1];
+  const Scalar m = params[2];
+  const Scalar l = params[3];
+  const Scalar Jp = params[4];
+  const Scalar g = params[5];
+  const Scalar c_phi = params[7];
+  const Scalar c_wphi = params[8];
+  const Scalar width = params[9];
+  const Scalar _tmp0 = l*l;
+  const Scalar _tmp1 = m*_tmp0;
+  const Scalar _tmp2 = _tmp1 + Jp;
+  const Scalar _tmp3 = Scalar(1)/_tmp2;
+  const Scalar _tmp4 = m*m;
+  const Scalar _tmp5 = Jp*Jp;
+  const Scalar _tmp6 = l*l*l*l;
+  const Scalar _tmp7 = r*r;
+  coeffs[0] = Scalar(1)/(cos(width) - Scalar(1));
+  coeffs[1] = Scalar(2)*r*m*l*Jp*_tmp3;
+  coeffs[2] = Scalar(2)*m*Jp*_tmp3*_tmp0;
+  coeffs[3] = Scalar(2)*c_phi;
+  coeffs[4] = Scalar(2)*c_wphi;
+  coeffs[5] = Scalar(2)*m*l*g;
+  coeffs[6] = Scalar(2)*r*g*_tmp4*_tmp3*_tmp0;
+  coeffs[7] = Scalar(2)*r*_tmp4*_tmp3*l*l*l;
+  coeffs[8] = Scalar(4)*_tmp3*_tmp5;
+  coeffs[9] = Scalar(4)*_tmp4*_tmp3*_tmp6;
+  coeffs[10] = Scalar(8)*m*Jp*_tmp3*_tmp0;
+  coeffs[11] = Ja*Jp*_tmp3 + Ja*m*_tmp3*_tmp0 + m*Jp*_tmp7*_tmp3;
+  coeffs[12] = _tmp2;
+  coeffs[13] = _tmp3*_tmp5;
+  coeffs[14] = r*m*l;
+  coeffs[15] = _tmp7*_tmp4*_tmp3*_tmp0;
+  coeffs[16] = _tmp4*_tmp3*_tmp6;
+  coeffs[17] = _tmp1;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 88
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  const Scalar phi = state[0];
+  const Scalar wphi = state[1];
+  const Scalar theta = state[2];
+  const Scalar wtheta = state[3];
+  const Scalar Jp = params[4];
+  const Scalar k_E = params[6];
+  const Scalar k_tau_phi = params[10];
+  const Scalar k_tau_wphi = params[11];
+  const Scalar k_tau_theta = params[12];
+  const Scalar k_tau_wtheta = params[13];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _k6 = coeffs[6];
+  const Scalar _k7 = coeffs[7];
+  const Scalar _k8 = coeffs[8];
+  const Scalar _k9 = coeffs[9];
+  const Scalar _k10 = coeffs[10];
+  const Scalar _k11 = coeffs[11];
+  const Scalar _k12 = coeffs[12];
+  const Scalar _k13 = coeffs[13];
+  const Scalar _k14 = coeffs[14];
+  const Scalar _k15 = coeffs[15];
+  const Scalar _k16 = coeffs[16];
+  const Scalar _k17 = coeffs[17];
+  const Scalar _tmp0 = cos(theta);
+  const Scalar _tmp1 = _tmp0 - Scalar(1);
+  const Scalar _tmp2 = exp(-_k0*_tmp1);
+  const Scalar _tmp3 = sin(theta);
+  const Scalar _tmp4 = wphi*wphi;
+  const Scalar _tmp5 = _tmp3*_tmp3;
+  const Scalar _tmp6 = wtheta*wtheta;
+  const Scalar _tmp7 = _tmp3*_tmp3*_tmp3;
+  input[0] = -_tmp2*(phi*k_tau_phi + wphi*k_tau_wphi + k_tau_theta*_tmp3 + wtheta*k_tau_wtheta) + Scalar(0.5)*((phi*_k3 + wphi*_k4 + k_E*(_k12*(_tmp4*_tmp5 - _tmp6) - _k5*_tmp1)*(wphi*_k17*_tmp5 + wphi*Jp*_tmp5 + wtheta*_k14*_tmp0))*(_k16*_tmp5 + _k2*_tmp5 + _k13*_tmp5 + _k15*_tmp5 + _k11) - _k1*_tmp4*_tmp3 - _k7*_tmp4*_tmp3 + _k1*_tmp4*_tmp7 + _k7*_tmp4*_tmp7 - wphi*wtheta*_k9*_tmp0*_tmp3 - wphi*wtheta*_k10*_tmp0*_tmp3 - wphi*wtheta*_k8*_tmp0*_tmp3 - _k6*_tmp0*_tmp3 + _k7*_tmp6*_tmp3 + _k1*_tmp6*_tmp3)*(_tmp2 - Scalar(1));
+}
+
 /// Monitors of furuta.swing_up, monitor[i] in the order of kMonitorNames.
 ///   E = -(Jp + m*l^2)*(sin(theta)^2*wphi^2 - wtheta^2)/2 + g*l*m*(cos(theta) - 1)
 ///   w = exp(-(cos(theta) - 1)/(cos(width) - 1))
@@ -215,6 +308,13 @@ extern "C" {
 void lawgen_generated_furuta_swing_up_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::furuta_swing_up::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_furuta_swing_up_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::furuta_swing_up::prepare<double>(params, coeffs);
+}
+void lawgen_generated_furuta_swing_up_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::furuta_swing_up::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_furuta_swing_up_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::furuta_swing_up::monitors<double>(state, ctrl, params, monitor);

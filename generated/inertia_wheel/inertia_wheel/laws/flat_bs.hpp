@@ -60,6 +60,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 8;
 inline constexpr int kNumMonitors = 5;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 11;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateQ1 = 0,
@@ -125,6 +128,65 @@ inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* para
   const Scalar _tmp6 = c3*(c1 + c2);
   const Scalar _tmp7 = w1*mbar*g*_tmp3*_tmp2*(c1 + c2 + c3 + c4) + (q1 + q2*I2*_tmp3)*(_tmp4 + c4*(c1 + _tmp5) + Scalar(1)) + mbar*g*_tmp3*_tmp0*(_tmp4 + _tmp6 + c4*(c1 + c2 + c3) + Scalar(3)) + (w1*J1*_tmp3 + w1*I2*_tmp3 + w2*I2*_tmp3)*(Scalar(2)*c1 + _tmp5 + c4*(_tmp4 + _tmp6 + Scalar(2)) + c2);
   input[0] = (J1*I2*_tmp1*_tmp2 + _tmp1*J1*J1*_tmp2)*(mbar*g*w1*w1*_tmp3*_tmp0 - _tmp3*mbar*mbar*g*g*_tmp2*_tmp0/J1 - J1*_tmp3*_tmp7 - I2*_tmp3*_tmp7);
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 45
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  const Scalar J1 = params[0];
+  const Scalar I2 = params[1];
+  const Scalar mbar = params[2];
+  const Scalar g = params[3];
+  const Scalar c1 = params[4];
+  const Scalar c2 = params[5];
+  const Scalar c3 = params[6];
+  const Scalar c4 = params[7];
+  const Scalar _tmp0 = c1*c2;
+  const Scalar _tmp1 = c3*(_tmp0 + Scalar(1));
+  const Scalar _tmp2 = c3*(c1 + c2);
+  const Scalar _tmp3 = Scalar(1)/(J1 + I2);
+  coeffs[0] = Scalar(2)*c1 + _tmp1 + c4*(_tmp0 + _tmp2 + Scalar(2)) + c2;
+  coeffs[1] = J1*I2;
+  coeffs[2] = I2*_tmp3;
+  coeffs[3] = J1*_tmp3;
+  coeffs[4] = J1*J1;
+  coeffs[5] = _tmp0 + c4*(c1 + _tmp1) + Scalar(1);
+  coeffs[6] = mbar*g;
+  coeffs[7] = mbar*g*_tmp3*(c1 + c2 + c3 + c4);
+  coeffs[8] = mbar*g*_tmp3*(_tmp0 + _tmp2 + c4*(c1 + c2 + c3) + Scalar(3));
+  coeffs[9] = mbar*g*_tmp3;
+  coeffs[10] = _tmp3*mbar*mbar*g*g/J1;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 38
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* /*params*/, const Scalar* coeffs, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar q1 = state[0];
+  const Scalar w1 = state[1];
+  const Scalar q2 = state[2];
+  const Scalar w2 = state[3];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _k6 = coeffs[6];
+  const Scalar _k7 = coeffs[7];
+  const Scalar _k8 = coeffs[8];
+  const Scalar _k9 = coeffs[9];
+  const Scalar _k10 = coeffs[10];
+  const Scalar _tmp0 = sin(q1);
+  const Scalar _tmp1 = Scalar(1)/(_k6*_tmp0*_tmp0 - _k6);
+  const Scalar _tmp2 = cos(q1);
+  const Scalar _tmp3 = _k8*_tmp0 + w1*_k7*_tmp2 + _k5*(q1 + q2*_k2) + _k0*(w1*_k3 + w1*_k2 + w2*_k2);
+  input[0] = -(_k1*_tmp1*_tmp2 + _k4*_tmp1*_tmp2)*(_k10*_tmp2*_tmp0 - _k9*w1*w1*_tmp0 + _k2*_tmp3 + _k3*_tmp3);
 }
 
 /// Monitors of inertia_wheel.flat_bs, monitor[i] in the order of kMonitorNames.
@@ -200,6 +262,13 @@ extern "C" {
 void lawgen_generated_inertia_wheel_flat_bs_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::inertia_wheel_flat_bs::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_inertia_wheel_flat_bs_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::inertia_wheel_flat_bs::prepare<double>(params, coeffs);
+}
+void lawgen_generated_inertia_wheel_flat_bs_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::inertia_wheel_flat_bs::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_inertia_wheel_flat_bs_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::inertia_wheel_flat_bs::monitors<double>(state, ctrl, params, monitor);

@@ -63,6 +63,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 11;
 inline constexpr int kNumMonitors = 0;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 0;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateQ1 = 0,
@@ -99,6 +102,30 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 /// Total ops: 9
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar q1 = state[0];
+  const Scalar w1 = state[1];
+  const Scalar q2 = state[2];
+  const Scalar w2 = state[3];
+  const Scalar q1_eq = params[6];
+  const Scalar k_tau_q1 = params[7];
+  const Scalar k_tau_w1 = params[8];
+  const Scalar k_tau_q2 = params[9];
+  const Scalar k_tau_w2 = params[10];
+  input[0] = -k_tau_q1*(q1 - q1_eq) - w1*k_tau_w1 - q2*k_tau_q2 - w2*k_tau_w2;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void prepare(const Scalar* /*params*/, Scalar* /*coeffs*/) noexcept {
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 9
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* /*coeffs*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   const Scalar q1 = state[0];
   const Scalar w1 = state[1];
   const Scalar q2 = state[2];
@@ -154,6 +181,13 @@ extern "C" {
 void lawgen_generated_pendubot_lqr_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::pendubot_lqr::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_pendubot_lqr_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::pendubot_lqr::prepare<double>(params, coeffs);
+}
+void lawgen_generated_pendubot_lqr_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::pendubot_lqr::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_pendubot_lqr_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::pendubot_lqr::monitors<double>(state, ctrl, params, monitor);

@@ -66,6 +66,9 @@ inline constexpr int kNumInputs = 2;
 inline constexpr int kNumCtrlStates = 2;
 inline constexpr int kNumParams = 13;
 inline constexpr int kNumMonitors = 10;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 10;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -175,6 +178,82 @@ inline void eval(const Scalar* state, const Scalar* ctrl, const Scalar* params, 
   ctrl_dot[1] = _tmp7*_tmp8 - _tmp2*_tmp12;
 }
 
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 53
+template <typename Scalar>
+inline void prepare(const Scalar* params, Scalar* coeffs) noexcept {
+  const Scalar m = params[0];
+  const Scalar J = params[1];
+  const Scalar l = params[2];
+  const Scalar c1 = params[4];
+  const Scalar c2 = params[5];
+  const Scalar c3 = params[6];
+  const Scalar c4 = params[7];
+  const Scalar d1 = params[8];
+  const Scalar d2 = params[9];
+  const Scalar d3 = params[10];
+  const Scalar d4 = params[11];
+  const Scalar _tmp0 = c1*c2;
+  const Scalar _tmp1 = c3*(_tmp0 + Scalar(1));
+  const Scalar _tmp2 = c3*(c1 + c2);
+  const Scalar _tmp3 = d1*d2;
+  const Scalar _tmp4 = d3*(_tmp3 + Scalar(1));
+  const Scalar _tmp5 = d3*(d1 + d2);
+  coeffs[0] = Scalar(2)*c1 + _tmp1 + c4*(_tmp0 + _tmp2 + Scalar(2)) + c2;
+  coeffs[1] = Scalar(2)*d1 + _tmp4 + d4*(_tmp3 + _tmp5 + Scalar(2)) + d2;
+  coeffs[2] = Scalar(0.5)*J/l;
+  coeffs[3] = c1 + c2 + c3 + c4;
+  coeffs[4] = _tmp0 + _tmp2 + c4*(c1 + c2 + c3) + Scalar(3);
+  coeffs[5] = _tmp0 + c4*(c1 + _tmp1) + Scalar(1);
+  coeffs[6] = d1 + d2 + d3 + d4;
+  coeffs[7] = _tmp3 + _tmp5 + d4*(d1 + d2 + d3) + Scalar(3);
+  coeffs[8] = _tmp3 + d4*(d1 + _tmp4) + Scalar(1);
+  coeffs[9] = Scalar(0.5)*m;
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 60
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* ctrl, const Scalar* params, const Scalar* coeffs, Scalar* input, Scalar* ctrl_dot) noexcept {
+  using std::copysign;
+  using std::cos;
+  using std::sin;
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar y = state[2];
+  const Scalar vy = state[3];
+  const Scalar theta = state[4];
+  const Scalar omega = state[5];
+  const Scalar T = ctrl[0];
+  const Scalar Td = ctrl[1];
+  const Scalar g = params[3];
+  const Scalar delta = params[12];
+  const Scalar _k0 = coeffs[0];
+  const Scalar _k1 = coeffs[1];
+  const Scalar _k2 = coeffs[2];
+  const Scalar _k3 = coeffs[3];
+  const Scalar _k4 = coeffs[4];
+  const Scalar _k5 = coeffs[5];
+  const Scalar _k6 = coeffs[6];
+  const Scalar _k7 = coeffs[7];
+  const Scalar _k8 = coeffs[8];
+  const Scalar _k9 = coeffs[9];
+  const Scalar _tmp0 = Scalar(1)/(T + delta*copysign(Scalar(1), T));
+  const Scalar _tmp1 = cos(theta);
+  const Scalar _tmp2 = sin(theta);
+  const Scalar _tmp3 = omega*omega;
+  const Scalar _tmp4 = x*_k5 + vx*_k0 - Scalar(2)*omega*Td*_tmp1 - T*_k4*_tmp2 + T*_tmp3*_tmp2 - _k3*(Td*_tmp2 + omega*T*_tmp1);
+  const Scalar _tmp5 = y*_k8 + vy*_k1 - Scalar(2)*omega*Td*_tmp2 - T*_tmp3*_tmp1 + _k7*(T*_tmp1 - g) + _k6*(Td*_tmp1 - omega*T*_tmp2);
+  const Scalar _tmp6 = _tmp0*_tmp1*_tmp4 + _tmp0*_tmp2*_tmp5;
+  const Scalar _tmp7 = T*_k9;
+  input[0] = -_k2*_tmp6 + _tmp7;
+  input[1] = _k2*_tmp6 + _tmp7;
+  ctrl_dot[0] = Td;
+  ctrl_dot[1] = _tmp2*_tmp4 - _tmp1*_tmp5;
+}
+
 /// Monitors of quadrotor.flat_bs, monitor[i] in the order of kMonitorNames.
 ///   e1 = x
 ///   e2 = c1*x + vx
@@ -271,6 +350,13 @@ extern "C" {
 void lawgen_generated_quadrotor_flat_bs_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::quadrotor_flat_bs::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_quadrotor_flat_bs_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::quadrotor_flat_bs::prepare<double>(params, coeffs);
+}
+void lawgen_generated_quadrotor_flat_bs_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::quadrotor_flat_bs::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_quadrotor_flat_bs_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::quadrotor_flat_bs::monitors<double>(state, ctrl, params, monitor);

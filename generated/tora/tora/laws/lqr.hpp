@@ -61,6 +61,9 @@ inline constexpr int kNumInputs = 1;
 inline constexpr int kNumCtrlStates = 0;
 inline constexpr int kNumParams = 9;
 inline constexpr int kNumMonitors = 0;
+// Entries of coeffs for prepare and eval_prepared (0 when eval has no parameter-only part; size
+// the array std::array<Scalar, kNumCoeffs>, which may be empty).
+inline constexpr int kNumCoeffs = 0;
 // Indices into state[], input[] and params[].
 enum State : int {
   kStateX = 0,
@@ -95,6 +98,29 @@ inline constexpr ParamConstraint kParamConstraints[] = { ParamConstraint::kPosit
 /// Total ops: 8
 template <typename Scalar>
 inline void eval(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
+  const Scalar x = state[0];
+  const Scalar vx = state[1];
+  const Scalar theta = state[2];
+  const Scalar omega = state[3];
+  const Scalar k_N_x = params[5];
+  const Scalar k_N_vx = params[6];
+  const Scalar k_N_theta = params[7];
+  const Scalar k_N_omega = params[8];
+  input[0] = -x*k_N_x - vx*k_N_vx - theta*k_N_theta - omega*k_N_omega;
+}
+
+/// The parameter-only part of eval: coeffs[0 .. kNumCoeffs) from params, once per change of params, for eval_prepared.
+///
+/// Total ops: 0
+template <typename Scalar>
+inline void prepare(const Scalar* /*params*/, Scalar* /*coeffs*/) noexcept {
+}
+
+/// eval with its parameter-only part read from coeffs (filled by prepare from the same params): the same outputs, fewer operations per call.
+///
+/// Total ops: 8
+template <typename Scalar>
+inline void eval_prepared(const Scalar* state, const Scalar* /*ctrl*/, const Scalar* params, const Scalar* /*coeffs*/, Scalar* input, Scalar* /*ctrl_dot*/) noexcept {
   const Scalar x = state[0];
   const Scalar vx = state[1];
   const Scalar theta = state[2];
@@ -147,6 +173,13 @@ extern "C" {
 void lawgen_generated_tora_lqr_eval(const double* state, const double* ctrl, const double* params, double* input,
     double* ctrl_dot) noexcept {
   lawgen_generated::tora_lqr::eval<double>(state, ctrl, params, input, ctrl_dot);
+}
+void lawgen_generated_tora_lqr_prepare(const double* params, double* coeffs) noexcept {
+  lawgen_generated::tora_lqr::prepare<double>(params, coeffs);
+}
+void lawgen_generated_tora_lqr_eval_prepared(const double* state, const double* ctrl, const double* params, const double* coeffs,
+    double* input, double* ctrl_dot) noexcept {
+  lawgen_generated::tora_lqr::eval_prepared<double>(state, ctrl, params, coeffs, input, ctrl_dot);
 }
 void lawgen_generated_tora_lqr_monitors(const double* state, const double* ctrl, const double* params, double* monitor) noexcept {
   lawgen_generated::tora_lqr::monitors<double>(state, ctrl, params, monitor);
