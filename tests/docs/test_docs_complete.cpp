@@ -174,4 +174,19 @@ TEST(DocsComplete, EveryOptionOfTheShippedToolsIsInCliMd) {
   EXPECT_GT(total, 40u) << "the --help pages no longer parse as option lists";
 }
 
+// The README's benchmark figures (the "0.97x" and "166x" of its Benchmarks section) are the
+// measured run's: each must be in docs/benchmarks.md, which bench/run.sh's table fills.
+TEST(DocsComplete, TheReadmesBenchmarkRatiosAreTheMeasuredRunsTable) {
+  const std::string readme = slurp(fs::path(LAWGEN_SOURCE_DIR) / "README.md");
+  const std::string benchmarks = slurp(fs::path(LAWGEN_SOURCE_DIR) / "docs" / "benchmarks.md");
+  const size_t from = readme.find("## Benchmarks"), to = readme.find("\n## ", from + 1);
+  ASSERT_NE(from, std::string::npos);
+  const std::string section = readme.substr(from, to - from);
+  const std::regex ratio(R"(\b\d+(\.\d+)?x\b)");
+  int found = 0;
+  for (auto it = std::sregex_iterator(section.begin(), section.end(), ratio); it != std::sregex_iterator(); ++it, ++found)
+    EXPECT_NE(benchmarks.find(it->str()), std::string::npos) << it->str() << " is not in docs/benchmarks.md";
+  EXPECT_GE(found, 5) << "the README quotes the headline ratios";
+}
+
 }  // namespace
