@@ -14,6 +14,19 @@ if(TARGET lawsim)
   lawgen_discover_tests(readme_tests LABELS cli numeric quick)
 endif()
 
+# The README's region figures for flat backstepping, recomputed by the shipped lawrun on the
+# shipped grid (release only: thousands of runs).
+if(TARGET lawrun)
+  add_executable(readme_region_tests test_readme_regions.cpp)
+  target_include_directories(readme_region_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
+  target_link_libraries(readme_region_tests PRIVATE GTest::gtest_main lawgen_warnings)
+  target_compile_definitions(readme_region_tests PRIVATE LAWRUN_EXE="$<TARGET_FILE:lawrun>"
+                             README_PATH="${PROJECT_SOURCE_DIR}/README.md"
+                             LAWGEN_SCENARIOS="${PROJECT_SOURCE_DIR}/examples/pvtol/scenarios.toml")
+  add_dependencies(readme_region_tests lawrun)
+  lawgen_discover_tests(readme_region_tests LABELS numeric plants slow TIMEOUT 900)
+endif()
+
 # The README's plant table, recomputed from the shipped derivation reports.
 add_executable(readme_plant_tests test_readme_plants.cpp)
 target_include_directories(readme_plant_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
