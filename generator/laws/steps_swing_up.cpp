@@ -32,6 +32,8 @@ using GiNaC::ex;
 
 namespace {
 
+constexpr double kPi = 3.141592653589793;
+
 // T with the linearized coordinates' velocities at 0, plus V - V(q_eq).
 ex unactuated_energy(const StepContext& c, const Plant& p, const Location& where) {
   if (!p.lagrange) throw SpecError(where, "plant '" + p.name + "' was not derived from a Lagrangian: give energy = \"...\"");
@@ -125,7 +127,7 @@ void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r) {
   if (angles.empty()) throw SpecError(where, "no unactuated angle state to blend on (Plant::angle_states, minus the pfl's coordinates)");
   const ex width = constant_expression(c, t.expression("width"), "width");
   const double width_value = at_defaults(c, width, t.where("width"), "the width");
-  if (!(width_value > 0 && width_value < 3.14159))
+  if (!(width_value > 0 && width_value < kPi))
     throw SpecError(t.where("width"), "the width must be an angle in (0, pi)");
   ex distance = 0;
   for (const auto& a : angles) distance += 1 - GiNaC::cos(a - p.equilibrium.at(a));
@@ -136,8 +138,7 @@ void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r) {
   const ex u_local = step_expression(c, local_table.text(u_name));
   local_table.finish();
 
-  // The plant input is affine in v after the pfl: u = u0 + u1 v.
-  // Kept as the pfl wrote them (expanded, they cost the law twice the operations).
+  // The plant input is affine in v after the pfl: u = u0 + u1 v, u0 and u1 as the pfl wrote them.
   const ex u_of_v = w.plant_inputs[0];
   const ex u1 = u_of_v.diff(vs);
   if (contains_symbol(canonical_simplify(u1), v) || canonical_simplify(u1).is_zero())
