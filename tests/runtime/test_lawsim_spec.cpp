@@ -162,6 +162,21 @@ class LawsimSpec : public ::testing::Test {
 
 fs::path LawsimSpec::root_;
 
+// The cart-pole's swing-up as a user runs it: the shipped lawsim compiles the shipped spec's law
+// (exp, cos, sin of the blend and the energy) and swings the pole up from 0.1 rad off hanging,
+// sampled at 1 kHz with the spec's force limit on: converged, some of the time saturated.
+TEST_F(LawsimSpec, TheCartpoleSwingsUpFromTheSpecSampledWithItsLimit) {
+  const fs::path spec = kExamples / "cartpole" / "cartpole.toml";
+  const Result r = lawsim({"--spec", spec.string(), "--cache-dir", shared_cache_.string(), "--law", "cartpole.swing_up", "--ic",
+                           "0,0,3.04,0", "--method", "sampled:1000", "--t-end", "20", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const testjson::Value doc = testjson::parse(r.out);
+  EXPECT_EQ(doc["verdict"]["class"].string, "converged") << r.out;
+  EXPECT_LT(doc["summary"]["settling_time"].number, 15.0) << r.out;
+  EXPECT_GT(doc["summary"]["max_abs_state"]["theta"].number, 3.0) << "it started near the bottom";
+  EXPECT_GT(doc["summary"]["saturated_fraction"]["F"].number, 0.0) << "the +-10 N limit was on";
+}
+
 // The same law from the same generated code, compiled with the same compiler at -O2 (the build's
 // RelWithDebInfo level) and driven by the same lawsim code: the same IEEE operations in the same
 // order, so every number of the JSON is identical, not merely close (measured: byte-identical).
