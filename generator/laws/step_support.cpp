@@ -68,6 +68,13 @@ ex constant_expression(StepContext& c, const SourcedText& text, const std::strin
   return value;
 }
 
+double value_at_defaults(const StepContext& c, const ex& e, const Location& where, const std::string& what) {
+  const ex v = substitute(e, c.d.param_values).evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    throw SpecError(where, what + " is not a real number at the parameters' defaults");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
 std::vector<ex> constant_list(StepContext& c, TomlTable& t, const std::string& key, const std::string& what) {
   std::vector<ex> out;
   for (const auto& g : t.expressions(key)) out.push_back(constant_expression(c, g, what));

@@ -25,6 +25,9 @@ std::vector<GiNaC::ex> symbols_list(StepContext& c, TomlTable& t, const std::str
 GiNaC::ex state_named(StepContext& c, const std::string& name, const Location& where);
 // An expression in the parameters only (`what`: "gain", "pole"): a SpecError at its location otherwise.
 GiNaC::ex constant_expression(StepContext& c, const SourcedText& text, const std::string& what);
+// `e`, an expression in the parameters, at their defaults: a SpecError at `where` naming `what`
+// ("the gain") when it is not a real number there.
+double value_at_defaults(const StepContext& c, const GiNaC::ex& e, const Location& where, const std::string& what);
 // An array of them (strings or numbers).
 std::vector<GiNaC::ex> constant_list(StepContext& c, TomlTable& t, const std::string& key, const std::string& what);
 void record_rhs(StepContext& c, const std::string& step, StepRecord& r);

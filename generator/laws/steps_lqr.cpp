@@ -105,11 +105,9 @@ std::string numbers_text(const Eigen::VectorXd& v) {
 // whose default is its double and whose exact value, for every check, is `value` itself.
 ex emittable(StepContext& c, const std::string& name, const ex& value, const std::string& what, const Location& where) {
   if (!value.has(GiNaC::Pi)) return value;
-  const ex v = substitute(value, c.d.param_values).evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw SpecError(where, what + " is not a number at the parameters' defaults");
   Parameter p;
   p.name = name;
-  p.value = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  p.value = value_at_defaults(c, value, where, what);
   p.description = what + ", exactly " + emit::to_text(printable(value)) + " (the checks use the exact value)";
   p.where = where;
   p.symbol = declare_symbol(c.scope, name, where);

@@ -34,7 +34,15 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-// T with the linearized coordinates' velocities at 0, plus V - V(q_eq).
+// Whether a pfl step made `q`'s acceleration an input.
+bool linearized(const StepContext& c, const ex& q) {
+  for (const auto& l : c.d.linearized_coordinates)
+    if (l.is_equal(q)) return true;
+  return false;
+}
+
+// T with the linearized coordinates' velocities at 0, plus V minus V with the unactuated
+// coordinates at the equilibrium.
 ex unactuated_energy(const StepContext& c, const Plant& p, const Location& where) {
   if (!p.lagrange) throw SpecError(where, "plant '" + p.name + "' was not derived from a Lagrangian: give energy = \"...\"");
   if (c.d.linearized_coordinates.empty())
@@ -42,19 +50,10 @@ ex unactuated_energy(const StepContext& c, const Plant& p, const Location& where
   const LagrangeDerivation& l = *p.lagrange;
   GiNaC::exmap held, unactuated_at_rest;
   for (size_t i = 0; i < l.q.size(); ++i) {
-    bool linearized = false;
-    for (const auto& q : c.d.linearized_coordinates) linearized = linearized || GiNaC::ex(l.q[i]).is_equal(q);
-    if (linearized) held[l.v[i]] = 0;
+    if (linearized(c, l.q[i])) held[l.v[i]] = 0;
     else unactuated_at_rest[l.q[i]] = p.equilibrium.at(l.q[i]);
   }
   return tidy(substitute(l.kinetic, held) + l.potential - substitute(l.potential, unactuated_at_rest));
-}
-
-double at_defaults(const StepContext& c, const ex& e, const Location& where, const std::string& what) {
-  const ex v = substitute(e, c.d.param_values).evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-    throw SpecError(where, what + " is not a real number at the parameters' defaults");
-  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
 }
 
 }  // namespace
@@ -97,7 +96,7 @@ void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r) {
   }
 
   const ex k = constant_expression(c, t.expression("gain"), "gain");
-  if (at_defaults(c, k, t.where("gain"), "the gain") <= 0) throw SpecError(t.where("gain"), "the gain must be positive");
+  if (value_at_defaults(c, k, t.where("gain"), "the gain") <= 0) throw SpecError(t.where("gain"), "the gain must be positive");
   ex centering = 0;
   std::string centered;
   if (auto ct = t.optional_table("centering")) {
@@ -118,15 +117,11 @@ void energy_swing_up(StepContext& c, TomlTable& t, StepRecord& r) {
 
   // The blend weight on the unactuated angles.
   std::vector<ex> angles;
-  for (const size_t i : p.angle_states()) {
-    const ex a = p.state[i];
-    bool linearized = false;
-    for (const auto& q : c.d.linearized_coordinates) linearized = linearized || q.is_equal(a);
-    if (!linearized) angles.push_back(a);
-  }
+  for (const size_t i : p.angle_states())
+    if (!linearized(c, p.state[i])) angles.push_back(p.state[i]);
   if (angles.empty()) throw SpecError(where, "no unactuated angle state to blend on (Plant::angle_states, minus the pfl's coordinates)");
   const ex width = constant_expression(c, t.expression("width"), "width");
-  const double width_value = at_defaults(c, width, t.where("width"), "the width");
+  const double width_value = value_at_defaults(c, width, t.where("width"), "the width");
   if (!(width_value > 0 && width_value < kPi))
     throw SpecError(t.where("width"), "the width must be an angle in (0, pi)");
   ex distance = 0;

@@ -231,7 +231,7 @@ add_custom_command(
 add_custom_target(folded_generated DEPENDS ${folded_out}/folded.stamp)
 add_executable(folded_tests folded/test_folded.cpp)
 add_dependencies(folded_tests folded_generated)
-target_include_directories(folded_tests PRIVATE ${folded_out} ${LAWGEN_GENERATED_DIR})
+target_include_directories(folded_tests PRIVATE ${folded_out} ${LAWGEN_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/tests/runtime)
 target_compile_definitions(folded_tests PRIVATE
   LAWGEN_SHIPPED_FLAT_BS="${LAWGEN_GENERATED_DIR}/pvtol/laws/flat_bs.hpp"
   LAWGEN_FOLDED_FLAT_BS="${folded_out}/folded/pvtol/laws/flat_bs.hpp"

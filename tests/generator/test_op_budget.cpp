@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "folded_text.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -92,12 +94,7 @@ TEST(OpBudget, EvalPreparedIsNeverBiggerThanEvalAndTheDocsQuoteFlatBs) {
   const std::string claim = "`eval_prepared` has " + std::to_string(prepared) + " operations per call instead of `eval`'s " +
                             std::to_string(eval) + " (`prepare`, " + std::to_string(prepare) + " operations, runs once per parameter change)";
   for (const char* doc : {LAWGEN_README_PATH, LAWGEN_EMBEDDING_PATH}) {
-    std::ifstream in(doc);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string flat;  // line breaks and the indentation after them are one space
-    for (const char c : text.str())
-      if (!((c == ' ' || c == '\n') && !flat.empty() && flat.back() == ' ')) flat += c == '\n' ? ' ' : c;
+    const std::string flat = testtext::folded_text(doc);
     EXPECT_NE(flat.find(claim), std::string::npos) << doc << " should say: " << claim;
   }
 }

@@ -4,7 +4,8 @@
 function(lawgen_plant_test name source generated_folder)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE lawsim_core GTest::gtest_main lawgen_warnings)
-  target_include_directories(${name} PRIVATE ${generated_folder} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${generated_folder} ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${PROJECT_SOURCE_DIR}/tests/runtime)  # folded_text.hpp
   set(prefix)
   if(ARGC GREATER 3)
     set(prefix PREFIX "${ARGV3}")

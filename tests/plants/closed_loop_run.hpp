@@ -15,6 +15,7 @@
 #include "simulation/bound_functions.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/input_bias.hpp"
+#include "simulation/input_limits.hpp"
 #include "simulation/simulate.hpp"
 
 namespace lawgen_test {
@@ -31,6 +32,9 @@ struct Run {
   // A constant offset the plant adds to one of the law's inputs (an actuator's trim error).
   int bias_input = 0;
   double bias = 0.0;
+  // Saturate what the plant receives to its actuator limits (PlantInfo's, the spec's [limits]),
+  // as lawsim does; the summary then counts the time each input saturated.
+  bool limits = false;
 };
 
 template <class Info>
@@ -56,7 +60,13 @@ lawsim::Summary simulate(const Run<LawInfo>& r) {
   const std::vector<double> pp = params_of(plant, plant.num_params, plant.param_names, plant.param_defaults, r.plant_set);
   const std::vector<double> lp = params_of(law, law.num_params, law.param_names, law.param_defaults, r.law_set);
   lawsim::LoopDims dims{plant.num_states, plant.num_inputs, law.num_ctrl_states};
-  const lawsim::BiasedPlant f(lawsim::BoundPlant{plant.rhs, pp.data()}, plant.num_inputs, r.bias_input, r.bias);
+  lawsim::SimOptions options = r.options;
+  if (r.limits)
+    for (int k = 0; k < plant.num_limited_inputs; ++k)
+      options.limits.push_back({plant.limited_inputs[k], plant.input_min[k], plant.input_max[k]});
+  // Without limits the saturation passes every input through unchanged.
+  const lawsim::SaturatedPlant f(lawsim::BiasedPlant(lawsim::BoundPlant{plant.rhs, pp.data()}, plant.num_inputs, r.bias_input, r.bias),
+                                 plant.num_inputs, options.limits);
   const lawsim::BoundLaw h{law.eval, lp.data()};
   Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(r.x0.data(), static_cast<Eigen::Index>(r.x0.size()));
   Eigen::VectorXd c0 = Eigen::VectorXd::Zero(law.num_ctrl_states);
@@ -66,10 +76,10 @@ lawsim::Summary simulate(const Run<LawInfo>& r) {
   if (r.disturbance) {
     auto d = [&](double t, const double* x, double* dx) { r.disturbance(t, x, dx); };
     lawsim::ClosedLoop loop(dims, f, h, d);
-    return lawsim::simulate(loop, r.options, x0, c0);
+    return lawsim::simulate(loop, options, x0, c0);
   }
   lawsim::ClosedLoop loop(dims, f, h);
-  return lawsim::simulate(loop, r.options, x0, c0);
+  return lawsim::simulate(loop, options, x0, c0);
 }
 
 }  // namespace lawgen_test

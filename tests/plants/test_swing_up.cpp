@@ -12,16 +12,13 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "closed_loop_run.hpp"
+#include "folded_text.hpp"
 #include "registry.hpp"
-#include "simulation/bound_functions.hpp"
-#include "simulation/closed_loop.hpp"
-#include "simulation/input_limits.hpp"
-#include "simulation/simulate.hpp"
 
 namespace {
 
@@ -41,28 +38,19 @@ int angle_index(const LawInfo& law) {
   return law.plant->angle_states[0];
 }
 
-int param_index(const LawInfo& law, const std::string& name) {
-  for (int i = 0; i < law.num_params; ++i)
-    if (name == law.param_names[i]) return i;
-  throw std::runtime_error("no parameter " + name);
-}
-
-lawsim::Summary run(const LawInfo& law, const std::vector<double>& x0, const std::vector<double>& law_params) {
-  const auto& plant = *law.plant;
-  const std::vector<double> plant_params(plant.param_defaults, plant.param_defaults + plant.num_params);
-  lawsim::SimOptions opt;
-  opt.method = lawsim::Method::kSampled;
-  opt.sample_rate = 1000;
-  opt.t_end = 30;
-  opt.divergence_bound = 1e3;
-  opt.angle_states.assign(plant.angle_states, plant.angle_states + plant.num_angle_states);
-  for (int k = 0; k < plant.num_limited_inputs; ++k)
-    opt.limits.push_back({plant.limited_inputs[k], plant.input_min[k], plant.input_max[k]});
-  const lawsim::LoopDims dims{plant.num_states, plant.num_inputs, law.num_ctrl_states};
-  lawsim::SaturatedPlant saturated(lawsim::BoundPlant{plant.rhs, plant_params.data()}, dims.inputs, opt.limits);
-  lawsim::ClosedLoop loop(dims, saturated, lawsim::BoundLaw{law.eval, law_params.data()});
-  return lawsim::simulate(loop, opt, Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size())),
-                          Eigen::VectorXd(0));
+// Sampled at 1 kHz (zero-order hold), 30 s, the plant's actuator limits on.
+lawsim::Summary run(const LawInfo& law, const std::vector<double>& x0, const std::map<std::string, double>& law_set = {}) {
+  lawgen_test::Run<LawInfo> r;
+  r.law = &law;
+  r.x0 = x0;
+  r.law_set = law_set;
+  r.limits = true;
+  r.options.method = lawsim::Method::kSampled;
+  r.options.sample_rate = 1000;
+  r.options.t_end = 30;
+  r.options.divergence_bound = 1e3;
+  r.options.angle_states.assign(law.plant->angle_states, law.plant->angle_states + law.plant->num_angle_states);
+  return lawgen_test::simulate(r);
 }
 
 // The pendulum 0.1 to 1 rad from hanging, or hanging and moving, the actuated coordinate (state 0)
@@ -86,11 +74,10 @@ TEST(SwingUp, SwingsUpFromNearTheBottomSampledAt1kHzWithTheLimitOn) {
   const LawInfo& law = swing_up_law();
   ASSERT_EQ(law.plant->num_limited_inputs, 1) << "the spec declares its actuator limit";
   const int a = angle_index(law);
-  const std::vector<double> params(law.param_defaults, law.param_defaults + law.num_params);
   double worst_settling = 0, worst_travel = 0, worst_saturated = 0;
   for (const auto& start : kStarts) {
     const std::vector<double> x0 = state_of(law, start);
-    const lawsim::Summary s = run(law, x0, params);
+    const lawsim::Summary s = run(law, x0);
     worst_settling = std::max(worst_settling, s.settling_time_modulo_turns.value_or(1e9));
     worst_travel = std::max(worst_travel, s.max_abs_state(0));
     worst_saturated = std::max(worst_saturated, 100 * s.saturated_fraction(0));
@@ -113,20 +100,14 @@ TEST(SwingUp, SwingsUpFromNearTheBottomSampledAt1kHzWithTheLimitOn) {
   std::snprintf(quote, sizeof quote, "%s: upright within %.1f s, |%s| at most %.1f %s, %s saturated at most %.1f %% of the time",
                 law.plant->name, worst_settling, law.plant->state_names[0], worst_travel, law.plant->state_units[0],
                 law.plant->input_names[0], worst_saturated);
-  std::ifstream readme(LAWGEN_README);
-  std::stringstream text;
-  text << readme.rdbuf();
-  std::string flat = text.str();
-  std::replace(flat.begin(), flat.end(), '\n', ' ');
+  const std::string flat = testtext::folded_text(LAWGEN_README);
   EXPECT_NE(flat.find(quote), std::string::npos) << "README.md should say: " << quote;
 }
 
 TEST(SwingUp, WithoutTheEnergyTermThePendulumStaysDown) {
   const LawInfo& law = swing_up_law();
-  std::vector<double> params(law.param_defaults, law.param_defaults + law.num_params);
-  params[static_cast<size_t>(param_index(law, "k_E"))] = 0;
   for (const auto& start : kStarts) {
-    const lawsim::Summary s = run(law, state_of(law, start), params);
+    const lawsim::Summary s = run(law, state_of(law, start), {{"k_E", 0.0}});
     EXPECT_FALSE(s.settled_modulo_turns) << "from " << start.angle_offset << " off hanging: the LQR alone brought it up";
   }
 }

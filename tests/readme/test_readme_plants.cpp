@@ -12,15 +12,9 @@
 #include <vector>
 
 #include "json_parse.hpp"
+#include "subprocess.hpp"
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The text after `prefix` up to `end` in the first finding that holds `prefix`, or "".
 std::string finding_after(const testjson::Value& report, const std::string& prefix, const std::string& end) {
@@ -43,7 +37,7 @@ bool has_finding(const testjson::Value& report, const std::string& start) {
 
 // "| cartpole | 4 of 4 | no | lqr: Hurwitz; swing_up: Hurwitz |"
 std::string row_of(const std::string& plant) {
-  const testjson::Value report = testjson::parse(slurp(std::string(LAWGEN_GENERATED_DIR) + "/" + plant + "/report/derivation.json"));
+  const testjson::Value report = testjson::parse(testproc::read_file(std::string(LAWGEN_GENERATED_DIR) + "/" + plant + "/report/derivation.json"));
   const std::string rank = finding_after(report, "rank [B, AB, ...] = ", " at");
   const std::string linearizable = has_finding(report, "exactly feedback linearizable") ? "yes"
                                    : has_finding(report, "not exactly feedback linearizable") ? "no"
@@ -62,7 +56,7 @@ std::string row_of(const std::string& plant) {
 }
 
 TEST(ReadmePlants, TheTableIsWhatTheDerivationReportsSay) {
-  const std::string readme = slurp(README_PATH);
+  const std::string readme = testproc::read_file(README_PATH);
   std::string expected;
   for (const char* plant : {"cartpole", "furuta", "acrobot", "pendubot", "inertia_wheel", "tora", "ball_beam"})
     expected += row_of(plant) + "\n";

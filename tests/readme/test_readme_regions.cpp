@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "folded_text.hpp"
 #include "json_parse.hpp"
 #include "subprocess.hpp"
 
@@ -28,14 +29,6 @@ std::vector<std::pair<std::string, std::string>> tables_of(const std::string& pa
     tables.back().second += line + "\n";
   }
   return tables;
-}
-
-// Line breaks and the spaces after them as one space.
-std::string flat(const std::string& text) {
-  std::string out;
-  for (const char c : text)
-    if (!((c == ' ' || c == '\n') && !out.empty() && out.back() == ' ')) out += c == '\n' ? ' ' : c;
-  return out;
 }
 
 TEST(ReadmeRegionsSlow, FlatBacksteppingsCountsAreLawrunsOnTheShippedGrid) {
@@ -84,7 +77,7 @@ TEST(ReadmeRegionsSlow, FlatBacksteppingsCountsAreLawrunsOnTheShippedGrid) {
           not_converging("1/1") + "; " + n("0.1/1", "roll_left_band") + " and " + n("1/1", "roll_left_band") +
           " starts pass |θ| = π/2",
       "backstepping does not from " + n("0.1/9.81", "roll_left_band") + " starts"};
-  const std::string readme = flat(testproc::read_file(README_PATH));
+  const std::string readme = testtext::folded_text(README_PATH);
   for (const auto& claim : claims) EXPECT_NE(readme.find(claim), std::string::npos) << "README.md should say: " << claim;
   fs::remove_all(dir);
 }

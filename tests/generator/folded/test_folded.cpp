@@ -15,6 +15,7 @@
 #include <regex>
 #include <string>
 
+#include "folded_text.hpp"
 #include "folded/pvtol/laws/flat_bs.hpp"
 #include "pvtol/laws/flat_bs.hpp"
 
@@ -38,23 +39,6 @@ long eval_ops(const std::string& header) {
   if (!std::regex_search(text, m, std::regex(R"(/// Total ops: (\d+)\ntemplate <typename Scalar>\ninline void eval\()")))
     return -1;
   return std::stol(m[1]);
-}
-
-// A text file with every run of blanks and line breaks as one space (prose wraps anywhere).
-std::string folded_text(const std::string& path) {
-  std::ifstream in(path);
-  std::string out;
-  bool blank = false;
-  for (char c; in.get(c);) {
-    if (c == ' ' || c == '\n' || c == '\t') {
-      blank = true;
-      continue;
-    }
-    if (blank && !out.empty()) out += ' ';
-    blank = false;
-    out += c;
-  }
-  return out;
 }
 
 TEST(Fold, FoldedLawEqualsTheParametricOneAtItsValuesAndReadsNoFoldedEntry) {
@@ -115,7 +99,7 @@ TEST(Fold, FoldingTheGainsRemovesTheirArithmetic) {
   EXPECT_LE(fixed * 3, parametric * 2);
 
   // The README and docs/embedding.md quote both counts.
-  const std::string readme = folded_text(LAWGEN_README), embedding = folded_text(LAWGEN_EMBEDDING_DOC);
+  const std::string readme = testtext::folded_text(LAWGEN_README), embedding = testtext::folded_text(LAWGEN_EMBEDDING_DOC);
   const std::string claim = "whose `eval` has " + std::to_string(fixed) + " operations instead of " + std::to_string(parametric);
   EXPECT_NE(readme.find(claim), std::string::npos) << "README.md does not say \"" << claim << "\"";
   EXPECT_NE(embedding.find("Total ops: " + std::to_string(fixed)), std::string::npos) << "docs/embedding.md";
