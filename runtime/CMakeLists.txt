@@ -79,7 +79,9 @@ if(EXISTS ${LAWGEN_GENERATED_DIR}/registry.hpp)
     lawrun/report/report_json.cpp
     lawrun/report/report_robustness.cpp
     lawrun/report/report_region.cpp
-    lawrun/plots/plots.cpp
+    lawrun/plots/figures.cpp
+    lawrun/plots/gnuplot.cpp
+    lawrun/plots/region_pictures.cpp
     lawrun/output/output_folder.cpp)
   target_include_directories(lawrun_lib PUBLIC ${LAWGEN_GENERATED_DIR})
   target_link_libraries(lawrun_lib

@@ -6,7 +6,8 @@
 // The regions of attraction get a picture per law and sweep point (build_region_pictures).
 //
 // The gnuplot text lives in Mustache templates (templates/plots/figures.gp.mustache and
-// region.gp.mustache); this file only decides what goes in them. Scripts refer to the CSV files
+// region.gp.mustache); the code only decides what goes in them: figures.cpp for the scenarios,
+// region_pictures.cpp for the regions, gnuplot.cpp for what both share and for running gnuplot. Scripts refer to the CSV files
 // and write the PNGs relative to the output folder, and are run there by gnuplot as a child
 // process.
 //
