@@ -71,7 +71,7 @@ target_link_libraries(lawgen_core
 # GiNaC's custom functions register themselves in static initializers: keep them linked.
 set_target_properties(lawgen_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(lawgen cli/main.cpp)
+add_executable(lawgen cli/main.cpp cli/line_diff.cpp)
 target_include_directories(lawgen PRIVATE ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(lawgen PRIVATE lawgen_core CLI11::CLI11 lawgen_warnings)
 lawgen_path_from_executable(examples_from_build lawgen ${LAWGEN_EXAMPLES_DIR})
