@@ -33,7 +33,8 @@ const std::set<std::string>& reserved_names() {
       // C keywords that C++ lacks (C99 to C23; the others begin with '_', which no name may).
       "restrict", "typeof", "typeof_unqual",
       // Names the emitted code declares: the arguments and the scalar type.
-      "Scalar", "std", "state", "input", "params", "ctrl", "ctrl_dot", "state_dot", "monitor", "out",
+      "Scalar", "std", "state", "input", "params", "ctrl", "ctrl_dot", "state_dot", "monitor", "out", "coeffs",
+      "plant_state", "plant_params", "design_state",
       // Macros that <cmath> (GCC's and clang's C++17) and <math.h> (C99 and GNU C11) define, or the
       // compilers predefine, apart from the families refused by prefix (reserved_name_prefixes):
       // a local of such a name would be rewritten by the preprocessor.
