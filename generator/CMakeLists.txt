@@ -61,6 +61,7 @@ add_library(lawgen_core STATIC
   emit/templates.cpp
   emit/output_set.cpp
   emit/codegen.cpp
+  emit/identifiers.cpp
   report/derivation_json.cpp
   report/derivation_report.cpp
 )

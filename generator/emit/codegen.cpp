@@ -9,6 +9,7 @@
 #include "emit/escape.hpp"
 #include "emit/expr_printer.hpp"
 #include "emit/function_emitter.hpp"
+#include "emit/identifiers.hpp"
 #include "emit/prepare.hpp"
 #include "report/derivation_json.hpp"
 #include "report/derivation_report.hpp"
@@ -42,11 +43,6 @@ mstch::array lines(const std::vector<std::string>& v) {
   mstch::array a;
   for (const auto& s : v) a.push_back(s);
   return a;
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 // What one header is generated for: the language, and for C99 the prefix of its functions
@@ -90,63 +86,13 @@ mstch::map function_context(const FunctionDef& def, const std::vector<std::strin
   return mstch::map{{"name", name}, {"ops", std::to_string(ops)}, {"doc", lines(comment_lines)}, {"variants", variants}};
 }
 
-// The identifiers one header declares beside its fixed ones. Index constants are made from spec
-// names (kStateTheta in C++, <PREFIX>_STATE_THETA in C99); two names that become one identifier
-// (x and X, a_b and aB), or a name that becomes a fixed declaration's, are refused here with the
-// names, not left to the compiler.
-class Identifiers {
- public:
-  Identifiers(std::string file, std::string header) : file_(std::move(file)), header_(std::move(header)) {}
-
-  void add(const std::string& id, const std::string& what) {
-    const auto [it, fresh] = taken_.emplace(id, what);
-    if (!fresh)
-      throw SpecError(Location{file_, "", 0, 0}, header_ + ": " + what + " and " + it->second +
-                                                     " both become the identifier '" + id + "' of the generated code");
-  }
-
- private:
-  std::string file_, header_;
-  std::map<std::string, std::string> taken_;
-};
-
-// "bsy_e1" -> "BsyE1": the C++ constant's name after its kind (kStateTheta).
-std::string camel(const std::string& name) {
-  std::string out;
-  bool start = true;
-  for (const char c : name) {
-    if (c == '_') {
-      start = true;
-      continue;
-    }
-    out += start ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
-    start = false;
-  }
-  return out;
-}
-
-// The fixed declarations of the templates that an index constant could spell (kStateNames is
-// kState + "Names"), reserved before any index constant is added.
-void reserve_fixed(const Target& t, Identifiers& cxx, Identifiers& c) {
-  for (const char* id : {"kStateNames", "kInputNames", "kParamNames", "kStateUnits", "kInputUnits", "kParamUnits",
-                         "kParamDefaults", "kParamConstraints", "kCtrlStateNames", "kCtrlStateInit", "kMonitorNames"})
-    cxx.add(id, std::string("the header's ") + id);
-  for (const char* suffix : {"STATE_NAMES", "INPUT_NAMES", "PARAM_NAMES", "STATE_UNITS", "INPUT_UNITS", "PARAM_UNITS",
-                             "PARAM_DEFAULTS", "PARAM_CONSTRAINTS",
-                             "CTRL_NAMES", "CTRL_INIT", "MONITOR_NAMES", "ANGLE_STATES", "FINGERPRINT", "H"})
-    c.add(t.macro() + "_" + suffix, std::string("the header's ") + t.macro() + "_" + suffix);
-}
-
 // The index constants of one kind (states, inputs, ...) for both languages: {{#states}} {{cxx}}
 // = {{index}} {{/states}}, {{c}} the C99 one.
 mstch::array index_constants(const std::vector<std::string>& names, const std::string& kind, const std::string& what,
                              const Target& t, Identifiers& cxx, Identifiers& c) {
   mstch::array out;
   for (size_t i = 0; i < names.size(); ++i) {
-    const std::string cxx_id = "k" + camel(kind) + camel(names[i]);
-    const std::string c_id = t.macro() + "_" + upper(kind) + "_" + upper(names[i]);
-    cxx.add(cxx_id, what + " '" + names[i] + "'");
-    c.add(c_id, what + " '" + names[i] + "'");
+    const auto [cxx_id, c_id] = add_index_constant(names[i], kind, what, t.macro(), cxx, c);
     out.push_back(mstch::map{{"index", std::to_string(i)}, {"cxx", cxx_id}, {"c", c_id}});
   }
   return out;
@@ -281,7 +227,7 @@ mstch::array default_assignments(const std::vector<const Parameter*>& params, CS
 // defaults and constraints, and the index constants (Identifiers refuses collisions).
 mstch::map header_context(const Plant& p, const std::vector<const Parameter*>& params, Folding folding,
                           const Target& t, Identifiers& cxx, Identifiers& c) {
-  reserve_fixed(t, cxx, c);
+  reserve_fixed(t.macro(), cxx, c);
   std::vector<std::string> pnames, punits;
   std::vector<double> defaults;
   for (const auto* prm : params) {
